@@ -1,0 +1,1 @@
+"""Explicit, versioned Arrow schemas shared by storage and the pipeline stages."""

@@ -1,0 +1,77 @@
+"""Arrow schemas of the artifact manifests.
+
+Every manifest row describes one immutable artifact.  The schemas are spelled
+out (rather than inferred from data) so that a typo or a type drift in a stage
+fails loudly at append time instead of silently producing a second, slightly
+different column.  ``SCHEMA_VERSION`` is bumped whenever a field changes in a
+way that older readers cannot absorb; adding a nullable column does not need a
+bump because readers fill missing nullable columns with nulls.
+"""
+
+from __future__ import annotations
+
+import types
+from collections.abc import Mapping
+
+import pyarrow as pa
+
+SCHEMA_VERSION: int = 1
+
+#: Key under which the schema version is stored in each schema's metadata.
+SCHEMA_VERSION_METADATA_KEY: bytes = b"foldnet.schema_version"
+
+BASE_FIELDS: list[pa.Field] = [
+    pa.field("id", pa.string(), nullable=False),
+    pa.field("kind", pa.string(), nullable=False),
+    pa.field("stage", pa.string(), nullable=False),
+    pa.field("partition", pa.string(), nullable=True),
+    pa.field("parent_ids", pa.list_(pa.string()), nullable=False),
+    pa.field("params_json", pa.string(), nullable=False),
+    pa.field("seed", pa.int64(), nullable=True),
+    pa.field("code_version", pa.string(), nullable=False),
+    pa.field("content_hash", pa.string(), nullable=False),
+    pa.field("path", pa.string(), nullable=False),
+    pa.field("size_bytes", pa.int64(), nullable=False),
+    pa.field("created_at", pa.timestamp("us", tz="UTC"), nullable=False),
+    pa.field("run_id", pa.string(), nullable=True),
+    pa.field("schema_version", pa.int16(), nullable=False),
+]
+
+
+def _manifest_schema(*extra: pa.Field) -> pa.Schema:
+    """Base fields followed by ``extra``, tagged with the schema version."""
+    return pa.schema(
+        [*BASE_FIELDS, *extra],
+        metadata={SCHEMA_VERSION_METADATA_KEY: str(SCHEMA_VERSION).encode()},
+    )
+
+
+TEMPLATES_SCHEMA: pa.Schema = _manifest_schema(
+    pa.field("template_name", pa.string()),
+    pa.field("category", pa.string()),
+    pa.field("source_file", pa.string()),
+)
+
+MESHES_SCHEMA: pa.Schema = _manifest_schema(
+    pa.field("template_name", pa.string()),
+    pa.field("category", pa.string()),
+    pa.field("n_vertices", pa.int32()),
+    pa.field("n_faces", pa.int32()),
+    pa.field("n_seam_vertices", pa.int32()),
+    pa.field("min_angle_deg", pa.float64()),
+    pa.field("edge_length_mean_m", pa.float64()),
+    pa.field("edge_length_min_m", pa.float64()),
+    pa.field("edge_length_max_m", pa.float64()),
+    pa.field("edge_length_std_m", pa.float64()),
+    pa.field("max_keypoint_error_m", pa.float64()),
+    pa.field("valid", pa.bool_()),
+    pa.field("problems", pa.string()),  # empty string when valid
+)
+
+#: Registered manifests by name; adding a manifest is one line here.
+MANIFEST_SCHEMAS: Mapping[str, pa.Schema] = types.MappingProxyType(
+    {
+        "templates": TEMPLATES_SCHEMA,
+        "meshes": MESHES_SCHEMA,
+    }
+)

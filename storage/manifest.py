@@ -1,0 +1,344 @@
+"""Append-only Parquet manifests, crash-safe and deduplicated by artifact id.
+
+A manifest is a directory of immutable ``part-<UTC time>-<uuid8>.parquet``
+files.  Writers never modify a part: each append writes a new one under a
+``.tmp-`` name and renames it into place, so a reader sees either the whole
+part or nothing, and a writer killed mid-write leaves only a ``.tmp-`` file
+that readers ignore.  Because the same recipe always yields the same id, a
+retried stage may append a row twice; readers keep the first one written
+(parts sort by name, and names sort by time).
+"""
+
+from __future__ import annotations
+
+import os
+import posixpath
+import re
+import uuid
+from collections.abc import Mapping, Sequence
+from datetime import datetime, timedelta, timezone
+from typing import Any
+
+import pandas as pd
+import pyarrow as pa
+import pyarrow.compute as pc
+import pyarrow.parquet as pq
+from fsspec import AbstractFileSystem
+from fsspec.implementations.local import LocalFileSystem
+
+from schemas.manifests import SCHEMA_VERSION
+
+_PART_GLOB = re.compile(r"^part-.*\.parquet$")
+_PART_TIME = re.compile(r"^part-(\d{8}T\d{12}Z)-[0-9a-f]{8}\.parquet$")
+_TIME_FORMAT = "%Y%m%dT%H%M%S%fZ"
+_ROW_INDEX = "__foldnet_row"
+_MAX_LISTINGS = 20
+
+
+class ManifestError(ValueError):
+    """A manifest row or part file does not match the manifest's schema."""
+
+
+def align_to_schema(table: pa.Table, schema: pa.Schema, source: str) -> pa.Table:
+    """Return ``table`` with exactly ``schema``'s columns, types and metadata.
+
+    Parts written before a nullable column existed get that column as nulls;
+    columns no longer in the schema are dropped.  A missing or null-holding
+    non-nullable column is an error naming ``source`` (the part file).
+    """
+    columns: list[pa.ChunkedArray | pa.Array] = []
+    for field in schema:
+        if field.name not in table.column_names:
+            if not field.nullable:
+                raise ManifestError(
+                    f"{source}: required column {field.name!r} is missing"
+                )
+            columns.append(pa.nulls(table.num_rows, type=field.type))
+            continue
+        column = table.column(field.name)
+        if not column.type.equals(field.type):
+            try:
+                column = column.cast(field.type)
+            except (pa.ArrowInvalid, pa.ArrowNotImplementedError) as exc:
+                raise ManifestError(
+                    f"{source}: column {field.name!r} has type {column.type}, "
+                    f"cannot cast to {field.type}: {exc}"
+                ) from exc
+        if not field.nullable and column.null_count:
+            raise ManifestError(
+                f"{source}: required column {field.name!r} holds "
+                f"{column.null_count} null value(s)"
+            )
+        columns.append(column)
+    return pa.Table.from_arrays(columns, schema=schema)
+
+
+class Manifest:
+    """One named manifest: a directory of Parquet parts sharing ``schema``."""
+
+    def __init__(
+        self, fs: AbstractFileSystem, path: str, schema: pa.Schema, name: str
+    ) -> None:
+        self.fs = fs
+        self.schema = schema
+        self.name = name
+        self._local = isinstance(fs, LocalFileSystem)
+        if self._local:  # os-level writes below need a plain absolute path
+            path = os.path.abspath(path.removeprefix("file://"))
+        self.path = path.rstrip("/")
+
+    def __repr__(self) -> str:
+        return f"Manifest(name={self.name!r}, path={self.path!r})"
+
+    # ------------------------------------------------------------------ write
+
+    def append(self, rows: Sequence[Mapping[str, Any]]) -> int:
+        """Validate ``rows`` and write them as one new immutable part.
+
+        ``schema_version`` and ``created_at`` are filled in when absent.
+        Returns the number of rows written (0, writing nothing, for no rows).
+        """
+        if not rows:
+            return 0
+        table = self._to_table([self._complete(i, row) for i, row in enumerate(rows)])
+        self._write_part(table, self._next_part_name())
+        return table.num_rows
+
+    def _complete(self, index: int, row: Mapping[str, Any]) -> dict[str, Any]:
+        """Check one row against the schema and fill the automatic fields."""
+        where = f"manifest {self.name!r} row {index}"
+        if not isinstance(row, Mapping):
+            raise ManifestError(f"{where}: expected a mapping, got {type(row).__name__}")
+        unknown = sorted(set(row) - set(self.schema.names))
+        if unknown:
+            raise ManifestError(f"{where}: unknown field(s) {', '.join(map(repr, unknown))}")
+        out = dict(row)
+        if out.get("schema_version") is None and "schema_version" in self.schema.names:
+            out["schema_version"] = SCHEMA_VERSION
+        if out.get("created_at") is None and "created_at" in self.schema.names:
+            out["created_at"] = datetime.now(timezone.utc)
+        for field in self.schema:
+            if not field.nullable and out.get(field.name) is None:
+                state = "is null" if field.name in out else "is missing"
+                raise ManifestError(f"{where}: required field {field.name!r} {state}")
+        return out
+
+    def _to_table(self, rows: list[dict[str, Any]]) -> pa.Table:
+        """Build a table with exactly the schema, naming the bad field on failure."""
+        arrays = []
+        for field in self.schema:
+            values = [row.get(field.name) for row in rows]
+            try:
+                arrays.append(pa.array(values, type=field.type))
+            except (pa.ArrowInvalid, pa.ArrowTypeError, TypeError, OverflowError) as exc:
+                index = self._first_bad_value(values, field.type)
+                raise ManifestError(
+                    f"manifest {self.name!r} row {index}: field {field.name!r} "
+                    f"value {values[index]!r} is not {field.type}: {exc}"
+                ) from exc
+        return pa.Table.from_arrays(arrays, schema=self.schema)
+
+    @staticmethod
+    def _first_bad_value(values: list[Any], type_: pa.DataType) -> int:
+        for index, value in enumerate(values):
+            try:
+                pa.array([value], type=type_)
+            except (pa.ArrowInvalid, pa.ArrowTypeError, TypeError, OverflowError):
+                return index
+        return 0
+
+    def _next_part_name(self, before_existing: bool = False) -> str:
+        """A part name sorting after (or, for compaction, before) every part.
+
+        Using the clock alone could reorder parts when it steps backwards or
+        two appends share a microsecond; anchoring to the existing names keeps
+        "sorted by name" equal to "order written" for a single writer.
+        """
+        times = [
+            datetime.strptime(m.group(1), _TIME_FORMAT).replace(tzinfo=timezone.utc)
+            for m in (_PART_TIME.match(posixpath.basename(p)) for p in self.parts())
+            if m
+        ]
+        step = timedelta(microseconds=1)
+        if before_existing:
+            stamp = min(times) - step if times else datetime.now(timezone.utc)
+        else:
+            stamp = datetime.now(timezone.utc)
+            if times and stamp <= max(times):
+                stamp = max(times) + step
+        return f"part-{stamp.strftime(_TIME_FORMAT)}-{uuid.uuid4().hex[:8]}.parquet"
+
+    def _write_part(self, table: pa.Table, part_name: str) -> str:
+        """Write ``table`` under a ``.tmp-`` name, then rename it to ``part_name``."""
+        self.fs.makedirs(self.path, exist_ok=True)
+        tmp = f"{self.path}/.tmp-{uuid.uuid4().hex}.parquet"
+        final = f"{self.path}/{part_name}"
+        try:
+            if self._local:
+                with open(tmp, "wb") as fh:
+                    pq.write_table(table, fh)
+                    fh.flush()
+                    os.fsync(fh.fileno())
+                os.replace(tmp, final)
+                fsync_path(self.path)
+            else:
+                with self.fs.open(tmp, "wb") as fh:
+                    pq.write_table(table, fh)
+                self.fs.mv(tmp, final)
+        except BaseException:
+            try:
+                self.fs.rm(tmp)
+            except (FileNotFoundError, OSError):
+                pass
+            raise
+        return final
+
+    # ------------------------------------------------------------------- read
+
+    def parts(self) -> list[str]:
+        """Paths of the committed part files, oldest first."""
+        try:
+            self.fs.invalidate_cache(self.path)
+            entries = self.fs.ls(self.path, detail=False)
+        except FileNotFoundError:
+            return []
+        parts = [p for p in entries if _PART_GLOB.match(posixpath.basename(p))]
+        return sorted(parts, key=posixpath.basename)
+
+    def read(self, filters: Mapping[str, Any] | None = None) -> pa.Table:
+        """All current rows (first-written per id), optionally equality-filtered.
+
+        A compaction may delete a part between listing and reading it.  The
+        read then lists again and reads only the parts it has not read yet:
+        the rows of a vanished part live on in the compacted part that
+        replaced it, so the union never loses rows and row counts never
+        decrease.  Parts already read are kept, which is harmless because
+        content is immutable and duplicates are dropped.
+        """
+        done: dict[str, pa.Table] = {}
+        for _ in range(_MAX_LISTINGS):
+            try:
+                for part in self.parts():
+                    if part not in done:
+                        done[part] = self._read_part(part)
+                break
+            except FileNotFoundError:
+                continue
+        else:
+            raise ManifestError(
+                f"manifest {self.name!r}: parts kept vanishing during "
+                f"{_MAX_LISTINGS} listings of {self.path}; is compaction running in a loop?"
+            )
+        table = self._combine([done[p] for p in sorted(done, key=posixpath.basename)])
+        return self._filter(table, filters) if filters else table
+
+    def _read_parts(self, parts: Sequence[str]) -> pa.Table:
+        return self._combine([self._read_part(p) for p in parts])
+
+    def _combine(self, tables: Sequence[pa.Table]) -> pa.Table:
+        if not tables:
+            return self.schema.empty_table()
+        return _dedupe_first(pa.concat_tables(tables))
+
+    def _read_part(self, part: str) -> pa.Table:
+        """Read one part aligned to the schema; FileNotFoundError passes through."""
+        try:
+            with self.fs.open(part, "rb") as fh:
+                raw = pq.read_table(fh)
+        except FileNotFoundError:
+            raise
+        except Exception as exc:  # corrupt parts must never be skipped silently
+            raise ManifestError(
+                f"manifest {self.name!r}: cannot read part file {part}: {exc}"
+            ) from exc
+        return align_to_schema(raw, self.schema, part)
+
+    def _filter(self, table: pa.Table, filters: Mapping[str, Any]) -> pa.Table:
+        mask = None
+        for column, value in filters.items():
+            if column not in self.schema.names:
+                raise ManifestError(
+                    f"manifest {self.name!r}: cannot filter on unknown column {column!r}"
+                )
+            if value is None:
+                cond = pc.is_null(table.column(column))
+            else:
+                field_type = self.schema.field(column).type
+                try:
+                    scalar = pa.scalar(value, type=field_type)
+                except (pa.ArrowInvalid, pa.ArrowTypeError, TypeError) as exc:
+                    raise ManifestError(
+                        f"manifest {self.name!r}: filter value {value!r} for column "
+                        f"{column!r} is not {field_type}"
+                    ) from exc
+                cond = pc.fill_null(pc.equal(table.column(column), scalar), False)
+            mask = cond if mask is None else pc.and_(mask, cond)
+        return table.filter(mask) if mask is not None else table
+
+    def to_pandas(self, filters: Mapping[str, Any] | None = None) -> pd.DataFrame:
+        """``read(filters)`` as a DataFrame."""
+        return self.read(filters).to_pandas()
+
+    def get(self, artifact_id: str) -> dict[str, Any] | None:
+        """The row for ``artifact_id``, or None when it was never recorded."""
+        rows = self.read({"id": artifact_id}).to_pylist()
+        return rows[0] if rows else None
+
+    def ids(self) -> set[str]:
+        """Ids of every recorded artifact."""
+        return set(self.read().column("id").to_pylist())
+
+    def __len__(self) -> int:
+        return self.read().num_rows
+
+    # ---------------------------------------------------------------- compact
+
+    def compact(self) -> None:
+        """Rewrite the current rows into one part and delete the old parts.
+
+        The new part is named to sort *before* the parts it replaces, so a
+        part appended concurrently (sorting after) cannot overtake the rows
+        that were first before compaction.  Readers stay correct throughout:
+        the new part appears atomically and duplicates are dropped on read;
+        a part deleted between a reader's listing and its read is handled by
+        the re-list in ``read``.  Run at most one compaction at a time.
+        """
+        old = self.parts()
+        if len(old) <= 1:
+            return
+        table = self._read_parts(old)
+        self._write_part(table, self._next_part_name(before_existing=True))
+        for part in old:
+            try:
+                self.fs.rm(part)
+            except FileNotFoundError:
+                pass
+
+
+def _dedupe_first(table: pa.Table) -> pa.Table:
+    """Keep the first row of each id, preserving the original row order."""
+    if table.num_rows == 0 or pc.count_distinct(table.column("id")).as_py() == table.num_rows:
+        return table
+    indexed = table.select(["id"]).append_column(
+        _ROW_INDEX, pa.array(range(table.num_rows), type=pa.int64())
+    )
+    firsts = indexed.group_by("id", use_threads=False).aggregate([(_ROW_INDEX, "min")])
+    keep = pc.sort_indices(firsts.column(f"{_ROW_INDEX}_min"))
+    return table.take(pc.take(firsts.column(f"{_ROW_INDEX}_min"), keep))
+
+
+def fsync_path(path: str) -> None:
+    """fsync a local file or directory (a directory sync persists renames in it).
+
+    Silently does nothing where the platform refuses, e.g. directories on Windows.
+    """
+    try:
+        fd = os.open(path, os.O_RDONLY)
+    except OSError:
+        return
+    try:
+        os.fsync(fd)
+    except OSError:
+        pass
+    finally:
+        os.close(fd)
