@@ -1,0 +1,1 @@
+"""FoldNet stages: the work itself, plain typed Python with no Dagster import."""

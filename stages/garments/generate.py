@@ -1,0 +1,160 @@
+"""The garment-mesh stage: N seeded garments of one template into the artifact store, with manifest rows.
+
+Idempotent: a garment's id derives from (template content, parameters, seed, code version), so a re-run finds
+the garments it already made and only records or writes what is missing.
+"""
+
+from __future__ import annotations
+
+import io
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+
+import numpy as np
+from tqdm import tqdm
+
+from storage import ArtifactStore, artifact_id, canonical_json, content_hash
+
+from .io import PREVIEW_PNG, write_garment
+from .mesh import MESH_CODE_VERSION, MeshConfig, synthesize_mesh
+from .preview import preview_grid, render_preview
+from .template import GarmentTemplate, load_template
+from .validity import check_mesh
+
+TEMPLATE_STAGE, MESH_STAGE = "garments.templates", "garments.meshes"
+TEMPLATE_CODE_VERSION = "templates-1"
+_ROWS_PER_APPEND = 25  # a crash loses at most this many manifest rows; their files are re-recorded on re-run
+_GRID_TILES = 16
+
+
+@dataclass(frozen=True)
+class MeshSetRequest:
+    """What to make: ``count`` garments of the template at ``template_path``."""
+
+    template_path: Path
+    count: int = 100
+    seed: int = 0
+    config: MeshConfig = field(default_factory=MeshConfig)
+    previews: bool = True  # a PNG per garment (and a grid for the set)
+    partition: str | None = None  # the Dagster partition, recorded in the manifest
+    run_id: str | None = None  # the Dagster run, recorded in the manifest
+
+    def __post_init__(self) -> None:
+        if self.count < 1:
+            raise ValueError(f"count: {self.count} must be at least 1")
+
+
+@dataclass(frozen=True)
+class MeshSetResult:
+    template_row: dict
+    mesh_rows: list[dict]  # in garment index order
+    grid_png: bytes | None  # preview grid of the first garments
+
+    @property
+    def invalid_rows(self) -> list[dict]:
+        return [r for r in self.mesh_rows if not r["valid"]]
+
+    def digest(self) -> str:
+        """A digest of the set's content, used as its data version."""
+        return artifact_id("meshset", [r["content_hash"] for r in self.mesh_rows], {}, None, MESH_CODE_VERSION)
+
+
+def garment_seed(base_seed: int, index: int) -> int:
+    """Independent, reproducible seed of garment ``index`` in a set drawn with ``base_seed``."""
+    return int(np.random.SeedSequence([base_seed, index]).generate_state(1)[0])
+
+
+def template_artifact_id(template: GarmentTemplate) -> str:
+    return f"template-{template.sha256[:16]}"
+
+
+def register_template(
+    store: ArtifactStore, template: GarmentTemplate, partition: str | None = None, run_id: str | None = None
+) -> dict:
+    """Snapshot the template file into the store (once per content) and return its manifest row."""
+    manifest = store.manifest("templates")
+    tid = template_artifact_id(template)
+    if (row := manifest.get(tid)) is not None:
+        return row
+    with store.write_artifact("template", tid) as tmp:
+        (tmp / "template.yaml").write_bytes(Path(template.source).read_bytes())
+    path = store.artifact_path("template", tid)
+    digest, size = content_hash(store.fs, path)
+    row = {
+        "id": tid, "kind": "template", "stage": TEMPLATE_STAGE, "partition": partition, "parent_ids": [],
+        "params_json": canonical_json({"sha256": template.sha256}), "seed": None,
+        "code_version": TEMPLATE_CODE_VERSION, "content_hash": digest, "path": path, "size_bytes": size,
+        "run_id": run_id, "template_name": template.name, "category": template.category.value,
+        "source_file": template.source,
+    }  # fmt: skip
+    manifest.append([row])
+    return manifest.get(tid)
+
+
+def generate_meshes(store: ArtifactStore, request: MeshSetRequest, progress: bool = False) -> MeshSetResult:
+    """Make (or find) the garments of ``request`` and record them; invalid garments are kept and flagged."""
+    template = load_template(request.template_path)
+    template_row = register_template(store, template, request.partition, request.run_id)
+    manifest = store.manifest("meshes")
+    known = {r["id"]: r for r in manifest.read().to_pylist()}
+    params_base = {"edge_length_m": request.config.edge_length_m, "min_angle_deg": request.config.min_angle_deg}
+
+    rows, pending, tiles = [], [], []
+    try:
+        for index in tqdm(range(request.count), desc=f"meshes {template.name}", disable=not progress, unit="mesh"):
+            seed = garment_seed(request.seed, index)
+            params = params_base | {"base_seed": request.seed, "index": index}
+            mid = artifact_id("mesh", [template_row["id"]], params, seed, MESH_CODE_VERSION)
+            path = store.artifact_path("mesh", mid)
+            row = known.get(mid)
+            if row is None or not store.exists("mesh", mid):
+                mesh = synthesize_mesh(template, seed, request.config)
+                validity = check_mesh(mesh)
+                with store.write_artifact("mesh", mid) as tmp:
+                    write_garment(mesh, tmp, validity.metrics())
+                    if request.previews:
+                        image = render_preview(mesh)
+                        image.save(tmp / PREVIEW_PNG)
+                        if len(tiles) < _GRID_TILES:
+                            tiles.append(image)
+                digest, size = content_hash(store.fs, path)
+                row = {
+                    "id": mid, "kind": "mesh", "stage": MESH_STAGE, "partition": request.partition,
+                    "parent_ids": [template_row["id"]], "params_json": canonical_json(params), "seed": seed,
+                    "code_version": MESH_CODE_VERSION, "content_hash": digest, "path": path, "size_bytes": size,
+                    "run_id": request.run_id, "template_name": template.name, "category": template.category.value,
+                    **validity.metrics(),
+                }  # fmt: skip
+                if mid not in known:
+                    pending.append(row)
+            elif request.previews and len(tiles) < _GRID_TILES:
+                tiles.append(_load_preview(store, path))
+            rows.append(row)
+            if len(pending) >= _ROWS_PER_APPEND:
+                manifest.append(pending)
+                pending = []
+    finally:  # an exception loses no finished garment: record what was made
+        manifest.append(pending)
+    grid = None
+    if tiles:
+        buf = io.BytesIO()
+        preview_grid([t for t in tiles if t is not None]).save(buf, format="PNG")
+        grid = buf.getvalue()
+    return MeshSetResult(template_row, rows, grid)
+
+
+def _load_preview(store: ArtifactStore, path: str):
+    from PIL import Image
+
+    preview = f"{path}/{PREVIEW_PNG}"
+    if not store.fs.exists(preview):
+        return None
+    with store.fs.open(preview, "rb") as f:
+        return Image.open(io.BytesIO(f.read())).convert("RGB")
+
+
+def request_summary(request: MeshSetRequest) -> dict:
+    """The request as plain data (for logs and Dagster metadata)."""
+    out = asdict(request)
+    out["template_path"] = str(request.template_path)
+    return out
