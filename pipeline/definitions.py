@@ -1,0 +1,25 @@
+"""The Dagster code location of FoldNet (``dagster dev -m pipeline.definitions``)."""
+
+from __future__ import annotations
+
+import dagster as dg
+
+from .defs.automation import automation_sensor, template_file_sensor
+from .defs.garments import garment_meshes, garment_templates
+from .defs.resources import default_resources
+
+
+def build_definitions(data_root: str | None = None, templates_dir: str | None = None) -> dg.Definitions:
+    """All definitions; resources from flags or the environment (see ``default_resources``)."""
+    return dg.Definitions(
+        assets=[garment_templates, garment_meshes],
+        sensors=[template_file_sensor, automation_sensor],
+        resources=default_resources(data_root, templates_dir),
+        # One asset partition per run: in-process execution avoids a subprocess per step (seconds on 2 cores).
+        executor=dg.in_process_executor,
+    )
+
+
+@dg.definitions
+def defs() -> dg.Definitions:
+    return build_definitions()

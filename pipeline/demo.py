@@ -1,0 +1,63 @@
+"""``foldnet demo``: materialize the lineage built so far, for every template, in a persistent instance."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Callable
+
+import dagster as dg
+
+from storage import ArtifactStore
+
+from .definitions import build_definitions
+from .defs.garments import garment_meshes, garment_templates
+from .defs.templates_sync import sync_templates
+from .instance import local_instance
+
+
+@dataclass(frozen=True)
+class DemoReport:
+    data_root: str
+    dagster_home: str
+    manifests: dict[str, str]
+    partitions: dict[str, dict]  # template -> {meshes, valid, preview_grid}
+
+
+def run_demo(
+    data_root: str, count: int = 100, seed: int = 0, edge_length_m: float | None = None, templates_dir: str | None = None,
+    on_partition: Callable[[str, dict], None] | None = None,
+) -> DemoReport:
+    """One run per template partition, like a backfill from the UI; ``on_partition`` reports progress."""
+    instance = local_instance(data_root)
+    defs = build_definitions(data_root, templates_dir)
+    resources = defs.resources
+    files = resources["templates"].files()
+    sync_templates(instance, files)
+    config = {"count": count, "seed": seed} | ({"edge_length_m": edge_length_m} if edge_length_m else {})
+    partitions = {}
+    for key in files:
+        result = dg.materialize(
+            [garment_templates, garment_meshes],
+            selection=[garment_meshes],
+            partition_key=key,
+            instance=instance,
+            resources=resources,
+            run_config={
+                "ops": {"garment_meshes": {"config": config}},
+                "loggers": {"console": {"config": {"log_level": "WARNING"}}},
+            },
+            tags={"foldnet/source": "demo"},
+        )
+        materialization = result.asset_materializations_for_node("garment_meshes")[0]
+        meta = materialization.metadata
+        partitions[key] = {
+            "meshes": meta["dagster/row_count"].value,
+            "valid": meta["valid"].value,
+            "preview_grid": meta["preview_grid"].value if "preview_grid" in meta else None,
+        }
+        if on_partition is not None:
+            on_partition(key, partitions[key])
+    store = ArtifactStore(data_root)
+    manifests = {name: f"{store.root}/manifests/{name}" for name in store.manifest_names()}
+    return DemoReport(store.root, str(Path(instance.root_directory)), manifests, partitions)
