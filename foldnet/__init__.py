@@ -1,0 +1,1 @@
+"""The ``foldnet`` command: a thin layer that parses arguments and calls stages or Dagster."""

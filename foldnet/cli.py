@@ -1,0 +1,155 @@
+"""``foldnet``: the command line. Each subcommand parses its flags and calls a stage or Dagster."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+
+def _data_flag(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--data", help="data root: a folder or fsspec URL (default: $FOLDNET_DATA, else ./data "
+                        "in a source checkout, else ~/.foldnet)")  # fmt: skip
+
+
+def _template_path(name_or_path: str) -> Path:
+    from stages.garments import DEFAULT_TEMPLATES_DIR
+
+    path = Path(name_or_path)
+    if path.suffix in (".yaml", ".yml"):
+        return path
+    folder = Path(os.environ.get("FOLDNET_TEMPLATES", DEFAULT_TEMPLATES_DIR))
+    candidate = folder / f"{name_or_path}.yaml"
+    if not candidate.exists():
+        known = ", ".join(sorted(p.stem for p in folder.glob("*.yaml")))
+        raise SystemExit(f"foldnet: no template {name_or_path!r} in {folder} (known: {known})")
+    return candidate
+
+
+def cmd_demo(args: argparse.Namespace) -> int:
+    from pipeline.demo import run_demo
+    from storage import resolve_data_root
+
+    def show(key: str, p: dict) -> None:
+        print(f"  {key:14s} {p['valid']:4d}/{p['meshes']:<4d} valid   preview: {p['preview_grid']}", flush=True)
+
+    print(f"FoldNet demo: templates -> meshes, {args.count} garments per template\n", flush=True)
+    report = run_demo(
+        resolve_data_root(args.data), count=args.count, seed=args.seed, edge_length_m=args.edge_length,
+        on_partition=show,
+    )
+    print(f"\n  artifacts:       {report.data_root}/artifacts")
+    for name, path in report.manifests.items():
+        print(f"  manifest {name + ':':9s} {path}")
+    print(f"  dagster home:    {report.dagster_home}")
+    print(f"\nBrowse it: foldnet ui --data {report.data_root}")
+    bad = sum(p["meshes"] - p["valid"] for p in report.partitions.values())
+    return 1 if bad else 0
+
+
+def cmd_ui(args: argparse.Namespace) -> int:
+    from pipeline.instance import prepare_dagster_home
+    from storage import DATA_ENV, resolve_data_root
+
+    root = resolve_data_root(args.data)
+    os.environ[DATA_ENV] = root  # the code server subprocess resolves the same data root
+    home = prepare_dagster_home(root)
+    print(f"Dagster UI on http://127.0.0.1:{args.port}  (instance: {home}, data: {root})", flush=True)
+    command = ["dagster", "dev", "-m", "pipeline.definitions", "-h", "127.0.0.1", "-p", str(args.port)]
+    return subprocess.call(command, env=os.environ | {"DAGSTER_HOME": str(home)})
+
+
+def cmd_meshes(args: argparse.Namespace) -> int:
+    from tqdm import tqdm
+
+    from stages.garments.generate import garment_seed
+    from stages.garments.io import PREVIEW_PNG, write_garment
+    from stages.garments.mesh import MeshConfig, synthesize_mesh
+    from stages.garments.preview import render_preview
+    from stages.garments.template import TemplateError, load_template
+    from stages.garments.validity import check_mesh
+
+    try:
+        template = load_template(_template_path(args.template))
+    except TemplateError as exc:
+        raise SystemExit(f"foldnet: {exc}") from None
+    config = MeshConfig(edge_length_m=args.edge_length) if args.edge_length else MeshConfig()
+    out = Path(args.out)
+    invalid = 0
+    for index in tqdm(range(args.count), desc=template.name, unit="mesh"):
+        mesh = synthesize_mesh(template, garment_seed(args.seed, index), config)
+        validity = check_mesh(mesh)
+        invalid += not validity.valid
+        folder = out / f"{template.name}_{index:04d}"
+        folder.mkdir(parents=True, exist_ok=True)
+        write_garment(mesh, folder, validity.metrics())
+        render_preview(mesh).save(folder / PREVIEW_PNG)
+    print(f"{args.count} garments of {template.name} in {out} ({invalid} invalid)")
+    return 1 if invalid else 0
+
+
+def cmd_lineage(args: argparse.Namespace) -> int:
+    from storage import ArtifactStore, format_lineage, lineage, resolve_data_root
+
+    try:
+        print(format_lineage(lineage(ArtifactStore(resolve_data_root(args.data)), args.id)))
+    except KeyError as exc:
+        raise SystemExit(f"foldnet: {exc.args[0]}") from None
+    return 0
+
+
+def cmd_bench(args: argparse.Namespace) -> int:
+    from foldnet.bench import bench_meshes
+
+    result = bench_meshes(per_template=args.count)
+    print(json.dumps(result, indent=None if args.json else 2))
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="foldnet", description=__doc__)
+    sub = parser.add_subparsers(dest="command", required=True)
+
+    p = sub.add_parser("demo", help="materialize every stage for every template (local files, sqlite, CPU)")
+    _data_flag(p)
+    p.add_argument("--count", type=int, default=100, help="garments per template (default 100)")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--edge-length", type=float, help="mesh edge length in metres (default 0.023)")
+    p.set_defaults(func=cmd_demo)
+
+    p = sub.add_parser("ui", help="start the Dagster UI on 127.0.0.1 with the project's persistent instance")
+    _data_flag(p)
+    p.add_argument("--port", type=int, default=3000)
+    p.set_defaults(func=cmd_ui)
+
+    p = sub.add_parser("meshes", help="write N garments of a template into a folder, without Dagster")
+    p.add_argument("--template", required=True, help="template name (e.g. tshirt_short) or a .yaml path")
+    p.add_argument("--count", type=int, default=10)
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--out", required=True, help="output folder (one sub-folder per garment)")
+    p.add_argument("--edge-length", type=float, help="mesh edge length in metres (default 0.023)")
+    p.set_defaults(func=cmd_meshes)
+
+    p = sub.add_parser("lineage", help="print an artifact's ancestors and descendants")
+    _data_flag(p)
+    p.add_argument("id")
+    p.set_defaults(func=cmd_lineage)
+
+    p = sub.add_parser("bench", help="benchmarks, printed as JSON")
+    p.add_argument("target", choices=["meshes"])
+    p.add_argument("--json", action="store_true", help="one JSON object on one line")
+    p.add_argument("--count", type=int, default=40, help="garments per template")
+    p.set_defaults(func=cmd_bench)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    return args.func(args)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,62 @@
+"""The command line, and one end-to-end `foldnet demo` through every stage built so far."""
+
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pyarrow.parquet  # noqa: F401  (fail early if the manifest reader is missing)
+import pytest
+
+from foldnet.cli import main
+from storage import ArtifactStore
+
+REPO = Path(__file__).resolve().parent.parent
+
+
+def test_meshes_command_writes_one_folder_per_garment(tmp_path, capsys):
+    assert main(["meshes", "--template", "vest", "--count", "2", "--seed", "3", "--out", str(tmp_path)]) == 0
+    folders = sorted(tmp_path.iterdir())
+    assert [f.name for f in folders] == ["vest_0000", "vest_0001"]
+    for folder in folders:
+        assert {p.name for p in folder.iterdir()} == {"mesh.obj", "mesh.npz", "garment.json", "preview.png"}
+        assert json.loads((folder / "garment.json").read_text())["metrics"]["valid"] is True
+    assert "2 garments of vest" in capsys.readouterr().out
+
+
+def test_meshes_command_names_a_bad_template(tmp_path):
+    bad = tmp_path / "vest.yaml"
+    bad.write_text((REPO / "stages/garments/templates/vest.yaml").read_text().replace("from: neck_left", "from: nek"))
+    with pytest.raises(SystemExit, match=r"vest\.yaml: edges\.0\.from: unknown keypoint 'nek'"):
+        main(["meshes", "--template", str(bad), "--out", str(tmp_path / "out")])
+    with pytest.raises(SystemExit, match="no template 'sock'"):
+        main(["meshes", "--template", "sock", "--out", str(tmp_path / "out")])
+
+
+def test_demo_end_to_end_then_lineage(tmp_path):
+    data = tmp_path / "data"
+    env = {k: v for k, v in os.environ.items() if k != "DAGSTER_HOME"}
+    done = subprocess.run(
+        [sys.executable, "-m", "foldnet.cli", "demo", "--data", str(data), "--count", "2"],
+        cwd=REPO, env=env, capture_output=True, text=True, timeout=300,
+    )  # fmt: skip
+    assert done.returncode == 0, done.stderr[-2000:]
+    for name in ("hoodie", "trousers", "tshirt_long", "tshirt_short", "vest"):
+        assert f"{name}" in done.stdout and (data / "previews/garment_meshes" / f"{name}.png").exists()
+    assert (data / "dagster" / "dagster.yaml").exists() and str(data / "dagster") in done.stdout
+
+    store = ArtifactStore(data)
+    meshes = store.manifest("meshes").read().to_pylist()
+    assert len(meshes) == 10 and all(r["valid"] and r["run_id"] for r in meshes)
+    out = subprocess.run(
+        [sys.executable, "-m", "foldnet.cli", "lineage", meshes[0]["id"], "--data", str(data)],
+        cwd=REPO, env=env, capture_output=True, text=True, timeout=120,
+    )  # fmt: skip
+    assert out.returncode == 0 and meshes[0]["parent_ids"][0] in out.stdout
+
+    # the runs are in the persistent instance the UI will read
+    from dagster import DagsterInstance
+
+    instance = DagsterInstance.from_config(str(data / "dagster"))
+    assert len(instance.get_runs()) == 5
