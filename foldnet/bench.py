@@ -39,7 +39,10 @@ def bench_meshes(per_template: int = 40, edge_length_m: float = MeshConfig.edge_
             nv.append(len(mesh.vertices))
             faces.append(len(mesh.faces))
         vertices += nv
-        per[t.name] = {"meshes_per_second": per_template / (time.perf_counter() - t0), "mean_vertices": float(np.mean(nv))}
+        per[t.name] = {
+            "meshes_per_second": per_template / (time.perf_counter() - t0),
+            "mean_vertices": float(np.mean(nv)),
+        }
     elapsed = time.perf_counter() - start
     total = per_template * len(templates)
 

@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import socket
 import subprocess
 import sys
 from pathlib import Path
@@ -38,7 +39,10 @@ def cmd_demo(args: argparse.Namespace) -> int:
 
     print(f"FoldNet demo: templates -> meshes, {args.count} garments per template\n", flush=True)
     report = run_demo(
-        resolve_data_root(args.data), count=args.count, seed=args.seed, edge_length_m=args.edge_length,
+        resolve_data_root(args.data),
+        count=args.count,
+        seed=args.seed,
+        edge_length_m=args.edge_length,
         on_partition=show,
     )
     print(f"\n  artifacts:       {report.data_root}/artifacts")
@@ -54,11 +58,25 @@ def cmd_ui(args: argparse.Namespace) -> int:
     from pipeline.instance import prepare_dagster_home
     from storage import DATA_ENV, resolve_data_root
 
+    with socket.socket() as probe:
+        if probe.connect_ex(("127.0.0.1", args.port)) == 0:
+            raise SystemExit(f"foldnet: port {args.port} is already in use (another UI?); pass --port")
     root = resolve_data_root(args.data)
     os.environ[DATA_ENV] = root  # the code server subprocess resolves the same data root
     home = prepare_dagster_home(root)
     print(f"Dagster UI on http://127.0.0.1:{args.port}  (instance: {home}, data: {root})", flush=True)
-    command = ["dagster", "dev", "-m", "pipeline.definitions", "-h", "127.0.0.1", "-p", str(args.port)]
+    command = [
+        sys.executable,
+        "-m",
+        "dagster",
+        "dev",
+        "-m",
+        "pipeline.definitions",
+        "-h",
+        "127.0.0.1",
+        "-p",
+        str(args.port),
+    ]
     return subprocess.call(command, env=os.environ | {"DAGSTER_HOME": str(home)})
 
 

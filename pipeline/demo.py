@@ -25,7 +25,11 @@ class DemoReport:
 
 
 def run_demo(
-    data_root: str, count: int = 100, seed: int = 0, edge_length_m: float | None = None, templates_dir: str | None = None,
+    data_root: str,
+    count: int = 100,
+    seed: int = 0,
+    edge_length_m: float | None = None,
+    templates_dir: str | None = None,
     on_partition: Callable[[str, dict], None] | None = None,
 ) -> DemoReport:
     """One run per template partition, like a backfill from the UI; ``on_partition`` reports progress."""

@@ -115,10 +115,7 @@ def _tree(
 def format_lineage(lin: Lineage) -> str:
     """Human-readable lineage: the artifact, then ancestor and descendant trees."""
     art = lin.artifact
-    head = (
-        f"{art['id']}  kind={art.get('kind')}  partition={art.get('partition') or '-'}"
-        f"  path={art.get('path')}"
-    )
+    head = f"{art['id']}  kind={art.get('kind')}  partition={art.get('partition') or '-'}  path={art.get('path')}"
     up_rows = {r["id"]: r for r in lin.ancestors}
     up = {aid: list(r.get("parent_ids") or []) for aid, r in up_rows.items()}
     down_rows = {r["id"]: r for r in lin.descendants}

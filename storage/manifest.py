@@ -50,9 +50,7 @@ def align_to_schema(table: pa.Table, schema: pa.Schema, source: str) -> pa.Table
     for field in schema:
         if field.name not in table.column_names:
             if not field.nullable:
-                raise ManifestError(
-                    f"{source}: required column {field.name!r} is missing"
-                )
+                raise ManifestError(f"{source}: required column {field.name!r} is missing")
             columns.append(pa.nulls(table.num_rows, type=field.type))
             continue
         column = table.column(field.name)
@@ -61,14 +59,10 @@ def align_to_schema(table: pa.Table, schema: pa.Schema, source: str) -> pa.Table
                 column = column.cast(field.type)
             except (pa.ArrowInvalid, pa.ArrowNotImplementedError) as exc:
                 raise ManifestError(
-                    f"{source}: column {field.name!r} has type {column.type}, "
-                    f"cannot cast to {field.type}: {exc}"
+                    f"{source}: column {field.name!r} has type {column.type}, cannot cast to {field.type}: {exc}"
                 ) from exc
         if not field.nullable and column.null_count:
-            raise ManifestError(
-                f"{source}: required column {field.name!r} holds "
-                f"{column.null_count} null value(s)"
-            )
+            raise ManifestError(f"{source}: required column {field.name!r} holds {column.null_count} null value(s)")
         columns.append(column)
     return pa.Table.from_arrays(columns, schema=schema)
 
@@ -76,9 +70,7 @@ def align_to_schema(table: pa.Table, schema: pa.Schema, source: str) -> pa.Table
 class Manifest:
     """One named manifest: a directory of Parquet parts sharing ``schema``."""
 
-    def __init__(
-        self, fs: AbstractFileSystem, path: str, schema: pa.Schema, name: str
-    ) -> None:
+    def __init__(self, fs: AbstractFileSystem, path: str, schema: pa.Schema, name: str) -> None:
         self.fs = fs
         self.schema = schema
         self.name = name
@@ -248,18 +240,14 @@ class Manifest:
         except FileNotFoundError:
             raise
         except Exception as exc:  # corrupt parts must never be skipped silently
-            raise ManifestError(
-                f"manifest {self.name!r}: cannot read part file {part}: {exc}"
-            ) from exc
+            raise ManifestError(f"manifest {self.name!r}: cannot read part file {part}: {exc}") from exc
         return align_to_schema(raw, self.schema, part)
 
     def _filter(self, table: pa.Table, filters: Mapping[str, Any]) -> pa.Table:
         mask = None
         for column, value in filters.items():
             if column not in self.schema.names:
-                raise ManifestError(
-                    f"manifest {self.name!r}: cannot filter on unknown column {column!r}"
-                )
+                raise ManifestError(f"manifest {self.name!r}: cannot filter on unknown column {column!r}")
             if value is None:
                 cond = pc.is_null(table.column(column))
             else:
@@ -268,8 +256,7 @@ class Manifest:
                     scalar = pa.scalar(value, type=field_type)
                 except (pa.ArrowInvalid, pa.ArrowTypeError, TypeError) as exc:
                     raise ManifestError(
-                        f"manifest {self.name!r}: filter value {value!r} for column "
-                        f"{column!r} is not {field_type}"
+                        f"manifest {self.name!r}: filter value {value!r} for column {column!r} is not {field_type}"
                     ) from exc
                 cond = pc.fill_null(pc.equal(table.column(column), scalar), False)
             mask = cond if mask is None else pc.and_(mask, cond)
@@ -319,9 +306,7 @@ def _dedupe_first(table: pa.Table) -> pa.Table:
     """Keep the first row of each id, preserving the original row order."""
     if table.num_rows == 0 or pc.count_distinct(table.column("id")).as_py() == table.num_rows:
         return table
-    indexed = table.select(["id"]).append_column(
-        _ROW_INDEX, pa.array(range(table.num_rows), type=pa.int64())
-    )
+    indexed = table.select(["id"]).append_column(_ROW_INDEX, pa.array(range(table.num_rows), type=pa.int64()))
     firsts = indexed.group_by("id", use_threads=False).aggregate([(_ROW_INDEX, "min")])
     keep = pc.sort_indices(firsts.column(f"{_ROW_INDEX}_min"))
     return table.take(pc.take(firsts.column(f"{_ROW_INDEX}_min"), keep))

@@ -54,17 +54,12 @@ def _jsonable(obj: Any, where: str) -> Any:
         out = {}
         for key, value in obj.items():
             if not isinstance(key, str):
-                raise TypeError(
-                    f"canonical_json: key {key!r} under {where} is "
-                    f"{type(key).__name__}, keys must be str"
-                )
+                raise TypeError(f"canonical_json: key {key!r} under {where} is {type(key).__name__}, keys must be str")
             out[key] = _jsonable(value, f"{where}.{key}")
         return out
     if isinstance(obj, (list, tuple)):
         return [_jsonable(v, f"{where}[{i}]") for i, v in enumerate(obj)]
-    raise TypeError(
-        f"canonical_json: value at {where} has non-JSON type {type(obj).__name__}"
-    )
+    raise TypeError(f"canonical_json: value at {where} has non-JSON type {type(obj).__name__}")
 
 
 def canonical_json(obj: Any) -> str:

@@ -1,7 +1,6 @@
 """Sensors: template files -> partitions + runless materializations, and declarative automation."""
 # No `from __future__ import annotations`: Dagster reads the config and resource annotations at runtime.
 
-
 import dagster as dg
 
 from .resources import TemplatesResource

@@ -1,7 +1,6 @@
 """Garment assets: the template files (external) and the meshes made from them."""
 # No `from __future__ import annotations`: Dagster reads the config and resource annotations at runtime.
 
-
 import base64
 import io
 
@@ -84,12 +83,12 @@ def garment_meshes(
     rows = result.mesh_rows
     problems = verify_mesh_rows(artifact_store, rows)
     metadata = {
-        "template_sha256": result.template_row["params_json"],
+        "template_sha256": result.template_sha256,
         "template_artifact": result.template_row["id"],
         "dagster/row_count": len(rows),
         "valid": len(rows) - len(problems),
-        "mean_vertices": sum(r["n_vertices"] for r in rows) / len(rows),
-        "min_angle_deg": min(r["min_angle_deg"] for r in rows),
+        "mean_vertices": round(sum(r["n_vertices"] for r in rows) / len(rows), 1),
+        "min_angle_deg": round(min(r["min_angle_deg"] for r in rows), 2),
         "manifest": dg.MetadataValue.path(f"{artifact_store.root}/manifests/meshes"),
         "first_mesh": dg.MetadataValue.path(rows[0]["path"]),
     }
@@ -109,6 +108,4 @@ def garment_meshes(
             "problems": dg.MetadataValue.json(dict(list(problems.items())[:20])),
         },
     )
-    return dg.MaterializeResult(
-        data_version=dg.DataVersion(result.digest()), metadata=metadata, check_results=[check]
-    )
+    return dg.MaterializeResult(data_version=dg.DataVersion(result.digest()), metadata=metadata, check_results=[check])

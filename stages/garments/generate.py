@@ -7,10 +7,11 @@ the garments it already made and only records or writes what is missing.
 from __future__ import annotations
 
 import io
-from dataclasses import asdict, dataclass, field
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
+from PIL import Image
 from tqdm import tqdm
 
 from storage import ArtifactStore, artifact_id, canonical_json, content_hash
@@ -46,6 +47,7 @@ class MeshSetRequest:
 
 @dataclass(frozen=True)
 class MeshSetResult:
+    template_sha256: str  # of the template file as read in this run
     template_row: dict
     mesh_rows: list[dict]  # in garment index order
     grid_png: bytes | None  # preview grid of the first garments
@@ -97,38 +99,25 @@ def generate_meshes(store: ArtifactStore, request: MeshSetRequest, progress: boo
     template_row = register_template(store, template, request.partition, request.run_id)
     manifest = store.manifest("meshes")
     known = {r["id"]: r for r in manifest.read().to_pylist()}
-    params_base = {"edge_length_m": request.config.edge_length_m, "min_angle_deg": request.config.min_angle_deg}
-
     rows, pending, tiles = [], [], []
     try:
         for index in tqdm(range(request.count), desc=f"meshes {template.name}", disable=not progress, unit="mesh"):
             seed = garment_seed(request.seed, index)
-            params = params_base | {"base_seed": request.seed, "index": index}
+            params = {
+                "edge_length_m": request.config.edge_length_m, "min_angle_deg": request.config.min_angle_deg,
+                "base_seed": request.seed, "index": index,
+            }  # fmt: skip
             mid = artifact_id("mesh", [template_row["id"]], params, seed, MESH_CODE_VERSION)
-            path = store.artifact_path("mesh", mid)
             row = known.get(mid)
-            if row is None or not store.exists("mesh", mid):
-                mesh = synthesize_mesh(template, seed, request.config)
-                validity = check_mesh(mesh)
-                with store.write_artifact("mesh", mid) as tmp:
-                    write_garment(mesh, tmp, validity.metrics())
-                    if request.previews:
-                        image = render_preview(mesh)
-                        image.save(tmp / PREVIEW_PNG)
-                        if len(tiles) < _GRID_TILES:
-                            tiles.append(image)
-                digest, size = content_hash(store.fs, path)
-                row = {
-                    "id": mid, "kind": "mesh", "stage": MESH_STAGE, "partition": request.partition,
-                    "parent_ids": [template_row["id"]], "params_json": canonical_json(params), "seed": seed,
-                    "code_version": MESH_CODE_VERSION, "content_hash": digest, "path": path, "size_bytes": size,
-                    "run_id": request.run_id, "template_name": template.name, "category": template.category.value,
-                    **validity.metrics(),
-                }  # fmt: skip
+            want_tile = request.previews and len(tiles) < _GRID_TILES
+            if row is not None and store.exists("mesh", mid):
+                tile = _load_preview(store, row["path"]) if want_tile else None
+            else:
+                row, tile = _make_garment(store, template, template_row["id"], request, mid, seed, params)
                 if mid not in known:
                     pending.append(row)
-            elif request.previews and len(tiles) < _GRID_TILES:
-                tiles.append(_load_preview(store, path))
+            if want_tile and tile is not None:
+                tiles.append(tile)
             rows.append(row)
             if len(pending) >= _ROWS_PER_APPEND:
                 manifest.append(pending)
@@ -138,23 +127,37 @@ def generate_meshes(store: ArtifactStore, request: MeshSetRequest, progress: boo
     grid = None
     if tiles:
         buf = io.BytesIO()
-        preview_grid([t for t in tiles if t is not None]).save(buf, format="PNG")
+        preview_grid(tiles).save(buf, format="PNG")
         grid = buf.getvalue()
-    return MeshSetResult(template_row, rows, grid)
+    return MeshSetResult(template.sha256, template_row, rows, grid)
 
 
-def _load_preview(store: ArtifactStore, path: str):
-    from PIL import Image
+def _make_garment(
+    store: ArtifactStore, template: GarmentTemplate, template_id: str, request: MeshSetRequest, mid: str,
+    seed: int, params: dict,
+) -> tuple[dict, Image.Image | None]:  # fmt: skip
+    """Synthesize, check and write one garment; return its manifest row and its preview."""
+    mesh = synthesize_mesh(template, seed, request.config)
+    validity = check_mesh(mesh)
+    image = render_preview(mesh) if request.previews else None
+    with store.write_artifact("mesh", mid) as tmp:
+        write_garment(mesh, tmp, validity.metrics())
+        if image is not None:
+            image.save(tmp / PREVIEW_PNG)
+    path = store.artifact_path("mesh", mid)
+    digest, size = content_hash(store.fs, path)
+    row = {
+        "id": mid, "kind": "mesh", "stage": MESH_STAGE, "partition": request.partition, "parent_ids": [template_id],
+        "params_json": canonical_json(params), "seed": seed, "code_version": MESH_CODE_VERSION,
+        "content_hash": digest, "path": path, "size_bytes": size, "run_id": request.run_id,
+        "template_name": template.name, "category": template.category.value, **validity.metrics(),
+    }  # fmt: skip
+    return row, image
 
+
+def _load_preview(store: ArtifactStore, path: str) -> Image.Image | None:
     preview = f"{path}/{PREVIEW_PNG}"
     if not store.fs.exists(preview):
         return None
     with store.fs.open(preview, "rb") as f:
         return Image.open(io.BytesIO(f.read())).convert("RGB")
-
-
-def request_summary(request: MeshSetRequest) -> dict:
-    """The request as plain data (for logs and Dagster metadata)."""
-    out = asdict(request)
-    out["template_path"] = str(request.template_path)
-    return out

@@ -61,7 +61,9 @@ def load_garment(folder: str | Path) -> GarmentMesh:
     folder = Path(folder)
     meta = json.loads((folder / GARMENT_JSON).read_text())
     if meta.get("format_version") != FORMAT_VERSION:
-        raise ValueError(f"{folder / GARMENT_JSON}: format_version {meta.get('format_version')} is not {FORMAT_VERSION}")
+        raise ValueError(
+            f"{folder / GARMENT_JSON}: format_version {meta.get('format_version')} is not {FORMAT_VERSION}"
+        )
     with np.load(folder / MESH_ARRAYS) as arrays:
         data = {k: arrays[k] for k in _ARRAYS}
     keypoints = meta["keypoints"]

@@ -39,10 +39,14 @@ DETECTOR_CHANNELS: Mapping[Category, tuple[str, ...]] = MappingProxyType(
         # The hood lies over the back neckline, so a hoodie trades neck_back for the hood's top.
         Category.HOODIE: tuple(n for n in _TSHIRT if n != "neck_back") + ("hood_top",),
         Category.TROUSERS: (
-            "waist_left", "waist_right",
-            "leg_left_outer", "leg_left_inner",
-            "leg_right_outer", "leg_right_inner",
-            "crotch", "waist_front",
+            "waist_left",
+            "waist_right",
+            "leg_left_outer",
+            "leg_left_inner",
+            "leg_right_outer",
+            "leg_right_inner",
+            "crotch",
+            "waist_front",
         ),  # fmt: skip
     }
 )

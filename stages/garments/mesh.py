@@ -103,6 +103,12 @@ class _Layer:
     parts: np.ndarray  # (t,) part index
     runs: list[tuple[tuple[str, str], np.ndarray]]  # the outline: (keypoint pair, local vertex ids along it)
 
+    def welded(self, border: _Border) -> np.ndarray:
+        """Mask of local vertices that are seam points (shared with the other layer)."""
+        mask = np.zeros(len(self.vertices), dtype=bool)
+        mask[: len(self.border_ids)] = border.welded[self.border_ids]
+        return mask
+
 
 def _triangulate_layer(
     template: GarmentTemplate, layer: str, border: _Border, config: MeshConfig, part_names: tuple[str, ...]
@@ -139,7 +145,11 @@ def _triangulate_layer(
                 inner = pa + (pb - pa) * (np.arange(1, steps) / steps)[:, None]
                 first = sum(len(p) for p in points)
                 ids = np.concatenate(
-                    [[local_of[border.keypoint_ids[a]]], np.arange(first, first + len(inner)), [local_of[border.keypoint_ids[b]]]]
+                    [
+                        [local_of[border.keypoint_ids[a]]],
+                        np.arange(first, first + len(inner)),
+                        [local_of[border.keypoint_ids[b]]],
+                    ]
                 )
                 points.append(inner)
                 segments.append(np.column_stack([ids[:-1], ids[1:]]))
@@ -197,21 +207,14 @@ def synthesize_mesh(template: GarmentTemplate, seed: int, config: MeshConfig = M
     n_front = len(front.vertices)
     front_of_border = np.full(len(border.points), -1, dtype=np.int64)
     front_of_border[front.border_ids] = np.arange(len(front.border_ids))
+    welded_front, welded_back = front.welded(border), back.welded(border)
     back_global = np.empty(len(back.vertices), dtype=np.int64)
-    is_back_border = np.zeros(len(back.vertices), dtype=bool)
-    is_back_border[: len(back.border_ids)] = True
-    welded_back = np.zeros(len(back.vertices), dtype=bool)
-    welded_back[: len(back.border_ids)] = border.welded[back.border_ids]
     back_global[welded_back] = front_of_border[back.border_ids[welded_back[: len(back.border_ids)]]]
     n_back_own = int((~welded_back).sum())
     back_global[~welded_back] = n_front + np.arange(n_back_own)
-    if (back_global[welded_back] < 0).any():
-        raise ValueError(f"{template.source}: a seam edge is missing from the front layer")
 
     xy = np.vstack([front.vertices, back.vertices[~welded_back]])
     vertex_layer = np.concatenate([np.full(n_front, FRONT, np.int8), np.full(n_back_own, BACK, np.int8)])
-    welded_front = np.zeros(n_front, dtype=bool)
-    welded_front[: len(front.border_ids)] = border.welded[front.border_ids]
     vertex_layer[:n_front][welded_front] = SEAM
 
     # Heuristic z profile by distance to the nearest seam.
@@ -233,7 +236,9 @@ def synthesize_mesh(template: GarmentTemplate, seed: int, config: MeshConfig = M
     # Faces: the back layer is seen from below, so its triangles are reversed to face outwards (-z).
     back_faces = back_global[back.triangles[:, ::-1]]
     faces = np.vstack([front.triangles, back_faces]).astype(np.int32)
-    face_layer = np.concatenate([np.full(len(front.triangles), FRONT, np.int8), np.full(len(back_faces), BACK, np.int8)])
+    face_layer = np.concatenate(
+        [np.full(len(front.triangles), FRONT, np.int8), np.full(len(back_faces), BACK, np.int8)]
+    )
     face_part = np.concatenate([front.parts, back.parts]).astype(np.int16)
     vertex_part = np.zeros(len(vertices), dtype=np.int16)
     vertex_part[faces.ravel()] = np.repeat(face_part, 3)
@@ -242,7 +247,9 @@ def synthesize_mesh(template: GarmentTemplate, seed: int, config: MeshConfig = M
     lo, hi = xy.min(axis=0), xy.max(axis=0)
     scale = float((hi - lo).max())
     uv_front = (front.vertices - lo) / scale * (0.5, 1.0)
-    uv_back = np.column_stack([0.5 + (hi[0] - back.vertices[:, 0]) / scale * 0.5, (back.vertices[:, 1] - lo[1]) / scale])
+    uv_back = np.column_stack(
+        [0.5 + (hi[0] - back.vertices[:, 0]) / scale * 0.5, (back.vertices[:, 1] - lo[1]) / scale]
+    )
     uv = np.vstack([uv_front, uv_back]).astype(np.float32)
     face_uv = np.vstack([front.triangles, n_front + back.triangles[:, ::-1]]).astype(np.int32)
 
@@ -276,6 +283,10 @@ def synthesize_mesh(template: GarmentTemplate, seed: int, config: MeshConfig = M
         keypoint_vertices=keypoint_vertices,
         seam_edges=seam_edges.astype(np.int32),
         open_edges=(np.vstack(open_edges) if open_edges else np.zeros((0, 2))).astype(np.int32),
-        params={"template_sha256": template.sha256, "seed": int(seed), "edge_length_m": config.edge_length_m,
-                "min_angle_deg": config.min_angle_deg},
+        params={
+            "template_sha256": template.sha256,
+            "seed": int(seed),
+            "edge_length_m": config.edge_length_m,
+            "min_angle_deg": config.min_angle_deg,
+        },
     )

@@ -31,11 +31,11 @@ def _row(aid: str, kind: str, parents: list[str], **extra) -> dict:
 def store(tmp_path: Path) -> ArtifactStore:
     """Graph (parents above children):
 
-        tA     tB
-        |  \\  /
-        mA  mAB      (mAB has parents tA and tB)
-          \\ /
-          mD         (diamond: tA reached via mA and via mAB)
+    tA     tB
+    |  \\  /
+    mA  mAB      (mAB has parents tA and tB)
+      \\ /
+      mD         (diamond: tA reached via mA and via mAB)
     """
     s = ArtifactStore(tmp_path)
     s.manifest("templates").append([_row("tA", "template", []), _row("tB", "template", [], partition=None)])
