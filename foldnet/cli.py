@@ -83,12 +83,9 @@ def cmd_ui(args: argparse.Namespace) -> int:
 def cmd_meshes(args: argparse.Namespace) -> int:
     from tqdm import tqdm
 
-    from stages.garments.generate import garment_seed
-    from stages.garments.io import PREVIEW_PNG, write_garment
-    from stages.garments.mesh import MeshConfig, synthesize_mesh
-    from stages.garments.preview import render_preview
+    from stages.garments.generate import garment_seed, make_garment
+    from stages.garments.mesh import MeshConfig
     from stages.garments.template import TemplateError, load_template
-    from stages.garments.validity import check_mesh
 
     try:
         template = load_template(_template_path(args.template))
@@ -98,13 +95,10 @@ def cmd_meshes(args: argparse.Namespace) -> int:
     out = Path(args.out)
     invalid = 0
     for index in tqdm(range(args.count), desc=template.name, unit="mesh"):
-        mesh = synthesize_mesh(template, garment_seed(args.seed, index), config)
-        validity = check_mesh(mesh)
-        invalid += not validity.valid
         folder = out / f"{template.name}_{index:04d}"
         folder.mkdir(parents=True, exist_ok=True)
-        write_garment(mesh, folder, validity.metrics())
-        render_preview(mesh).save(folder / PREVIEW_PNG)
+        validity, _ = make_garment(template, garment_seed(args.seed, index), config, folder)
+        invalid += not validity.valid
     print(f"{args.count} garments of {template.name} in {out} ({invalid} invalid)")
     return 1 if invalid else 0
 

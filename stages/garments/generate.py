@@ -20,7 +20,7 @@ from .io import PREVIEW_PNG, write_garment
 from .mesh import MESH_CODE_VERSION, MeshConfig, synthesize_mesh
 from .preview import preview_grid, render_preview
 from .template import GarmentTemplate, load_template
-from .validity import check_mesh
+from .validity import MeshValidity, check_mesh
 
 TEMPLATE_STAGE, MESH_STAGE = "garments.templates", "garments.meshes"
 TEMPLATE_CODE_VERSION = "templates-1"
@@ -132,18 +132,27 @@ def generate_meshes(store: ArtifactStore, request: MeshSetRequest, progress: boo
     return MeshSetResult(template.sha256, template_row, rows, grid)
 
 
+def make_garment(
+    template: GarmentTemplate, seed: int, config: MeshConfig, folder: Path, preview: bool = True
+) -> tuple[MeshValidity, Image.Image | None]:
+    """Synthesize, check and write one garment into ``folder``; return its validity and preview picture."""
+    mesh = synthesize_mesh(template, seed, config)
+    validity = check_mesh(mesh)
+    write_garment(mesh, folder, validity.metrics())
+    image = None
+    if preview:
+        image = render_preview(mesh)
+        image.save(folder / PREVIEW_PNG)
+    return validity, image
+
+
 def _make_garment(
     store: ArtifactStore, template: GarmentTemplate, template_id: str, request: MeshSetRequest, mid: str,
     seed: int, params: dict,
 ) -> tuple[dict, Image.Image | None]:  # fmt: skip
-    """Synthesize, check and write one garment; return its manifest row and its preview."""
-    mesh = synthesize_mesh(template, seed, request.config)
-    validity = check_mesh(mesh)
-    image = render_preview(mesh) if request.previews else None
+    """One garment written atomically into the store; its manifest row and preview."""
     with store.write_artifact("mesh", mid) as tmp:
-        write_garment(mesh, tmp, validity.metrics())
-        if image is not None:
-            image.save(tmp / PREVIEW_PNG)
+        validity, image = make_garment(template, seed, request.config, tmp, request.previews)
     path = store.artifact_path("mesh", mid)
     digest, size = content_hash(store.fs, path)
     row = {
