@@ -3,6 +3,7 @@
 
 import base64
 import io
+import sys
 
 import dagster as dg
 from PIL import Image
@@ -79,7 +80,7 @@ def garment_meshes(
         partition=context.partition_key,
         run_id=context.run.run_id,
     )
-    result = generate_meshes(artifact_store, request)
+    result = generate_meshes(artifact_store, request, progress=sys.stderr.isatty())  # a bar in a terminal
     rows = result.mesh_rows
     problems = verify_mesh_rows(artifact_store, rows)
     metadata = {

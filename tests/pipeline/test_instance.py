@@ -1,0 +1,24 @@
+import os
+
+import dagster as dg
+
+from pipeline.instance import DAGSTER_HOME_ENV, dagster_home_for, prepare_dagster_home
+
+
+def test_project_instance_is_local_persistent_and_sized_for_two_cores(tmp_path, monkeypatch):
+    monkeypatch.delenv(DAGSTER_HOME_ENV, raising=False)
+    home = prepare_dagster_home(str(tmp_path / "data"))
+    assert home == tmp_path / "data" / "dagster" and home.is_absolute()
+    assert os.environ[DAGSTER_HOME_ENV] == str(home)
+    instance = dg.DagsterInstance.from_config(str(home))
+    assert instance.get_concurrency_config().run_queue_config.max_concurrent_runs == 2  # what the run queue daemon reads
+    assert "sqlite" in type(instance.run_storage).__name__.lower()
+    # a user's edit of dagster.yaml survives
+    (home / "dagster.yaml").write_text("telemetry:\n  enabled: false\n")
+    prepare_dagster_home(str(tmp_path / "data"))
+    assert (home / "dagster.yaml").read_text() == "telemetry:\n  enabled: false\n"
+
+
+def test_remote_data_root_keeps_the_instance_local(monkeypatch):
+    monkeypatch.delenv(DAGSTER_HOME_ENV, raising=False)
+    assert "://" not in str(dagster_home_for("s3://bucket/foldnet"))
