@@ -45,10 +45,12 @@ def cmd_demo(args: argparse.Namespace) -> int:
         edge_length_m=args.edge_length,
         on_partition=show,
     )
-    print(f"\n  artifacts:       {report.data_root}/artifacts")
-    for name, path in report.manifests.items():
-        print(f"  manifest {name + ':':9s} {path}")
-    print(f"  dagster home:    {report.dagster_home}")
+    places = {"artifacts": f"{report.data_root}/artifacts"}
+    places |= {f"manifest {name}": path for name, path in report.manifests.items()}
+    places["dagster home"] = report.dagster_home
+    print()
+    for label, path in places.items():
+        print(f"  {label + ':':20s} {path}")
     print(f"\nBrowse it: foldnet ui --data {report.data_root}")
     bad = sum(p["meshes"] - p["valid"] for p in report.partitions.values())
     return 1 if bad else 0

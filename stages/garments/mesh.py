@@ -23,6 +23,10 @@ FRONT, BACK, SEAM = 1, -1, 0  # values of vertex_layer (face_layer uses FRONT an
 MESH_CODE_VERSION = "meshes-1"
 
 
+class MeshSynthesisError(ValueError):
+    """A sampled garment cannot be meshed (e.g. its randomized outline crosses itself)."""
+
+
 @dataclass(frozen=True)
 class MeshConfig:
     """The resolution knob of mesh synthesis."""
@@ -166,11 +170,26 @@ def _triangulate_layer(
     # both layers, keypoints stay vertices), A: region attributes, Q: quiet.
     out = triangle.triangulate(pslg, f"pq{config.min_angle_deg:g}a{max_area:.12f}YAQ")
     triangles = out["triangles"].astype(np.int64)
+    _check_covers_outline(template, layer, border.points[border_ids], out["vertices"], triangles)
     if regions:
         parts = out["triangle_attributes"][:, 0].round().astype(np.int16)
     else:
         parts = np.zeros(len(triangles), dtype=np.int16)
     return _Layer(border_ids, out["vertices"], triangles, parts, runs)
+
+
+def _check_covers_outline(
+    template: GarmentTemplate, layer: str, outline: np.ndarray, vertices: np.ndarray, triangles: np.ndarray
+) -> None:
+    """The triangles must tile exactly the area inside the outline; a self-crossing outline breaks that."""
+    x, y = outline[:, 0], outline[:, 1]
+    outline_area = 0.5 * abs(np.dot(x, np.roll(y, -1)) - np.dot(y, np.roll(x, -1)))
+    a, b, c = (vertices[triangles[:, i]] for i in range(3))
+    tiled = 0.5 * np.abs((b[:, 0] - a[:, 0]) * (c[:, 1] - a[:, 1]) - (c[:, 0] - a[:, 0]) * (b[:, 1] - a[:, 1])).sum()
+    if len(vertices) < len(outline) or abs(tiled - outline_area) > 1e-6 * max(outline_area, 1e-12):
+        raise MeshSynthesisError(
+            f"{template.source}: layers.{layer}: the sampled outline crosses itself; narrow the keypoint ranges"
+        )
 
 
 def _seam_distance(points: np.ndarray, seam_a: np.ndarray, seam_b: np.ndarray) -> np.ndarray:

@@ -150,3 +150,15 @@ def test_preview_and_grid_show_the_garment():
     assert (pixels[..., 0] > 200).mean() < 0.99 and (pixels == [210, 40, 40]).all(axis=2).any()  # drawn, seams red
     grid = preview_grid(images, columns=2, tile_px=100)
     assert grid.size[0] == 200
+
+
+def test_a_sample_whose_outline_crosses_itself_is_refused(tmp_path):
+    from stages.garments.mesh import MeshSynthesisError
+    from tests.conftest import edited_template
+
+    def edit(d):  # nominal shape fine, but every sample drags the left waist corner past the right one
+        d["keypoints"]["waist_left"]["range_m"]["x"] = [0.45, 0.5]
+
+    template = load_template(edited_template(tmp_path, "tshirt_short", edit))
+    with pytest.raises(MeshSynthesisError, match=r"tshirt_short\.yaml: layers\.front: the sampled outline crosses"):
+        synthesize_mesh(template, 0)
