@@ -139,9 +139,9 @@ class GarmentTemplate:
     def _edge_index(self) -> dict[frozenset[str], Edge]:
         return {e.key: e for e in self.edges}
 
-    def nominal_keypoints(self) -> dict[str, np.ndarray]:
-        """Keypoints at their nominal positions (no randomization)."""
-        return _resolve_keypoints(self.spec, lambda lo, hi: 0.0)
+    def central_keypoints(self) -> dict[str, np.ndarray]:
+        """Keypoints at the centre of their ranges: the typical garment, checked when a template loads."""
+        return _resolve_keypoints(self.spec, lambda lo, hi: (lo + hi) / 2)
 
     def sample_keypoints(self, rng: np.random.Generator) -> dict[str, np.ndarray]:
         """Keypoints drawn uniformly within their ranges; mirrored keypoints follow their source."""
@@ -258,10 +258,10 @@ def _check_references(spec: TemplateSpec, source: str) -> tuple[Edge, ...]:
 
 
 def _check_outlines(template: GarmentTemplate) -> None:
-    """The nominal outline of each layer must be a simple closed curve."""
+    """The central outline of each layer must be a simple closed curve."""
     from shapely.geometry import LineString
 
-    points = template.nominal_keypoints()
+    points = template.central_keypoints()
     for layer in LAYERS:
         loop = template.spec.layers[layer]
         curves = []

@@ -156,9 +156,15 @@ def test_a_sample_whose_outline_crosses_itself_is_refused(tmp_path):
     from stages.garments.mesh import MeshSynthesisError
     from tests.conftest import edited_template
 
-    def edit(d):  # nominal shape fine, but every sample drags the left waist corner past the right one
-        d["keypoints"]["waist_left"]["range_m"]["x"] = [0.45, 0.5]
+    def edit(d):  # the central shape is fine, but the left waist corner may be dragged past the right one
+        d["keypoints"]["waist_left"]["range_m"]["x"] = [-0.5, 0.5]
 
     template = load_template(edited_template(tmp_path, "tshirt_short", edit))
-    with pytest.raises(MeshSynthesisError, match=r"tshirt_short\.yaml: layers\.front: the sampled outline crosses"):
-        synthesize_mesh(template, 0)
+    refused = 0
+    for seed in range(12):
+        try:
+            assert check_mesh(synthesize_mesh(template, seed)).valid
+        except MeshSynthesisError as exc:
+            assert "tshirt_short.yaml: layers.front: the sampled outline crosses itself" in str(exc)
+            refused += 1
+    assert 0 < refused < 12
