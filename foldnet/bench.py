@@ -71,3 +71,40 @@ def bench_meshes(per_template: int = 40, edge_length_m: float = MeshConfig.edge_
         "machine": {"cpu_count": os.cpu_count(), "processor": platform.processor() or platform.machine(),
                     "python": platform.python_version()},
     }  # fmt: skip
+
+
+def bench_sim(vertex_targets: tuple[int, ...] = (2000, 4000, 8000), self_collision: bool = True) -> list[dict]:
+    """Half folds of a short-sleeved t-shirt at several resolutions: substeps per second with everything a step
+    does (self-collision searches, grippers, reading the state back), and the real-time factor of the fold."""
+    from stages.simulation.env import ClothEnv, ResetOptions, SimConfig
+    from stages.simulation.scripted import half_fold
+
+    config = SimConfig(self_collision=self_collision)
+    env = ClothEnv(config)
+    template = load_template(DEFAULT_TEMPLATES_DIR / "tshirt_short.yaml")
+    reference = len(synthesize_mesh(template, 0).vertices)
+    results = []
+    for target in vertex_targets:
+        edge = MeshConfig.edge_length_m * float(np.sqrt(reference / target))
+        mesh = synthesize_mesh(template, 0, MeshConfig(edge_length_m=edge))
+        env.reset(mesh, 0, ResetOptions(perfect=True, settle_steps=1))  # compiles kernels on first use
+        env.reset(mesh, 0, ResetOptions(perfect=True, settle_steps=0))
+        start = time.perf_counter()
+        frames = half_fold(env)
+        wall = time.perf_counter() - start
+        substeps = len(frames) * config.substeps
+        results.append({
+            "vertices": len(mesh.vertices),
+            "self_collision": self_collision,
+            "substeps_per_second": substeps / wall,
+            "ms_per_substep": 1e3 * wall / substeps,
+            "substep_dt_s": config.control_dt_s / config.substeps,
+            "collision_searches_per_step": config.collision_detections if self_collision else 0,
+            "action": "half fold (grasp both waist corners, carry to the shoulders, release, settle)",
+            "simulated_s": frames[-1].time_s,
+            "wall_s": wall,
+            "real_time_factor": frames[-1].time_s / wall,
+            "target_substeps_per_second_at_4k": 1000,
+            "machine": {"cpu_count": os.cpu_count(), "backend": config.backend},
+        })  # fmt: skip
+    return results

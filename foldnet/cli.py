@@ -116,9 +116,9 @@ def cmd_lineage(args: argparse.Namespace) -> int:
 
 
 def cmd_bench(args: argparse.Namespace) -> int:
-    from foldnet.bench import bench_meshes
+    from foldnet.bench import bench_meshes, bench_sim
 
-    result = bench_meshes(per_template=args.count)
+    result = bench_meshes(per_template=args.count) if args.target == "meshes" else bench_sim()
     print(json.dumps(result, indent=None if args.json else 2))
     return 0
 
@@ -153,9 +153,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=cmd_lineage)
 
     p = sub.add_parser("bench", help="benchmarks, printed as JSON")
-    p.add_argument("target", choices=["meshes"])
+    p.add_argument("target", choices=["meshes", "sim"])
     p.add_argument("--json", action="store_true", help="one JSON object on one line")
-    p.add_argument("--count", type=int, default=40, help="garments per template")
+    p.add_argument("--count", type=int, default=40, help="garments per template (meshes)")
     p.set_defaults(func=cmd_bench)
     return parser
 

@@ -11,7 +11,8 @@ def test_project_instance_is_local_persistent_and_sized_for_two_cores(tmp_path, 
     assert home == tmp_path / "data" / "dagster" and home.is_absolute()
     assert os.environ[DAGSTER_HOME_ENV] == str(home)
     instance = dg.DagsterInstance.from_config(str(home))
-    assert instance.get_concurrency_config().run_queue_config.max_concurrent_runs == 2  # what the run queue daemon reads
+    # what the run queue daemon reads
+    assert instance.get_concurrency_config().run_queue_config.max_concurrent_runs == 2
     assert "sqlite" in type(instance.run_storage).__name__.lower()
     # a user's edit of dagster.yaml survives
     (home / "dagster.yaml").write_text("telemetry:\n  enabled: false\n")

@@ -1,0 +1,1 @@
+"""Cloth simulation: XPBD in Taichi for two-layer garments, two kinematic grippers, initial states, the env API."""

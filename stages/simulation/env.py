@@ -1,0 +1,258 @@
+"""The environment API every policy uses: reset with a garment, step with an 8-d action, read the state.
+
+Frame: metres, z up, the table is the plane z = 0, the garment starts centred at the origin.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from pydantic import BaseModel, ConfigDict, Field
+
+from stages.garments.keypoints import mirror_name
+from stages.garments.mesh import GarmentMesh
+
+from .action import GRIPPERS, parse_action
+from .backend import Backend, init_taichi
+from .grippers import HOME_M, Gripper, GripperConfig, grasp_succeeded, vertices_in_jaws
+from .material import ClothMaterial, MaterialRanges
+from .topology import ClothTopology, build_topology
+
+
+class SimConfig(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    backend: Backend = "cpu"
+    control_dt_s: float = Field(0.05, gt=0, le=0.5, description="simulated time per env step (one action)")
+    substeps: int = Field(20, ge=1, le=200, description="solver substeps per env step")
+    collision_detections: int = Field(
+        4, ge=1, le=200, description="most self-collision candidate searches per env step (more: fewer leaks)"
+    )
+    self_collision: bool = True
+    gravity_m_s2: float = Field(9.81, ge=0)
+    material: ClothMaterial = ClothMaterial()
+    grippers: GripperConfig = GripperConfig()
+
+
+class ResetOptions(BaseModel):
+    """How to start an episode. ``perfect`` lays the garment flat, unrotated, front up (reference runs)."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    perfect: bool = False
+    rotate: bool = True  # random rotation about the vertical axis
+    flip_probability: float = Field(0.5, ge=0, le=1)  # turn back-up (left/right keypoint names swap)
+    drop_height_m: tuple[float, float] = (0.05, 0.2)
+    max_tilt_deg: float = Field(35.0, ge=0, le=90)
+    drags: tuple[int, int] = (0, 2)  # random small drags after the drop, inclusive range
+    settle_steps: int = Field(30, ge=0)
+    randomize_material: bool = True
+    material_ranges: MaterialRanges = MaterialRanges()
+
+
+@dataclass(frozen=True)
+class GripperView:
+    name: str
+    position: np.ndarray
+    closed: bool
+    grasped_vertices: np.ndarray
+    grasp_ok: bool
+
+
+@dataclass(frozen=True)
+class Observation:
+    time_s: float
+    vertices: np.ndarray  # (V, 3)
+    keypoints: dict[str, np.ndarray]  # name -> xyz (the mean of the keypoint's vertices)
+    grippers: dict[str, GripperView]
+    flipped: bool
+
+
+class ClothEnv:
+    """One garment at a time on a table, two grippers. Create one per process (Taichi is per process)."""
+
+    def __init__(self, config: SimConfig = SimConfig()):
+        self.config = config
+        init_taichi(config.backend)
+        from .solver import ClothSolver  # after ti.init
+
+        self.solver = ClothSolver()
+        self._topology_cache: dict[int, ClothTopology] = {}
+        self.garment: GarmentMesh | None = None
+        self.material = config.material
+        self.grippers = {g: Gripper(g, np.array(HOME_M)) for g in GRIPPERS}
+        self.keypoint_vertices: dict[str, tuple[int, ...]] = {}
+        self.flipped = False
+        self.time_s = 0.0
+        self._last_motion_m = 0.05  # unknown at the start of an episode: assume fast
+
+    # ---- episode -------------------------------------------------------------------------------------------
+    def reset(self, garment: GarmentMesh, seed: int, options: ResetOptions = ResetOptions()) -> Observation:
+        rng = np.random.default_rng(seed)
+        self.garment = garment
+        topology = self._topology(garment)
+        self.material = (
+            options.material_ranges.sample(rng, self.config.material)
+            if options.randomize_material and not options.perfect
+            else self.config.material
+        )
+        positions, self.flipped = _initial_pose(garment.vertices, self.material.thickness_m, options, rng)
+        self.keypoint_vertices = {
+            name: garment.keypoint_vertices[mirror_name(name) if self.flipped else name]
+            for name in garment.keypoint_vertices
+        }
+        m = self.material
+        self.solver.load(topology, positions, m.mass_per_area_kg_m2, m.stretch_compliance_m_per_n,
+                         m.bend_compliance_m_per_n)  # fmt: skip
+        self.time_s = 0.0
+        self._last_motion_m = 0.05
+        for g in self.grippers.values():
+            g.closed, g.grasped = False, np.zeros(0, dtype=np.int64)
+            g.position = np.array(HOME_M)
+        self._sync_grasps()
+        self._settle(options.settle_steps // 2)
+        if not options.perfect:
+            for _ in range(int(rng.integers(options.drags[0], options.drags[1] + 1))):
+                self._random_drag(rng)
+        self._settle(options.settle_steps - options.settle_steps // 2)
+        self.time_s = 0.0
+        return self.observe()
+
+    def step(self, action: np.ndarray) -> Observation:
+        commands = parse_action(action)
+        cfg = self.config
+        max_step = cfg.grippers.max_speed_m_s * cfg.control_dt_s
+        starts = {g: self.grippers[g].position.copy() for g in GRIPPERS}
+        ends = {g: self.grippers[g].move_towards(commands[g][0], max_step) for g in GRIPPERS}
+        changed = False
+        for g in GRIPPERS:
+            closed = commands[g][1]
+            gripper = self.grippers[g]
+            if closed and not gripper.closed:
+                gripper.closed = True
+                gripper.grasped = vertices_in_jaws(self.solver.positions(), starts[g], cfg.grippers)
+                changed = True
+            elif not closed and gripper.closed:
+                gripper.closed, gripper.grasped = False, np.zeros(0, dtype=np.int64)
+                changed = True
+        if changed:
+            self._sync_grasps(starts)
+        self._advance(starts, ends)
+        return self.observe()
+
+    def observe(self) -> Observation:
+        x = self.solver.positions()
+        views = {
+            g.name: GripperView(
+                g.name, g.position.copy(), g.closed, g.grasped.copy(), grasp_succeeded(g, self.config.grippers, x)
+            )  # fmt: skip
+            for g in self.grippers.values()
+        }
+        return Observation(self.time_s, x, self.keypoints(x), views, self.flipped)
+
+    def keypoints(self, positions: np.ndarray | None = None) -> dict[str, np.ndarray]:
+        x = self.solver.positions() if positions is None else positions
+        return {name: x[list(ids)].mean(axis=0) for name, ids in self.keypoint_vertices.items()}
+
+    def grasp_ok(self, gripper: str, keypoint: str | None = None) -> bool:
+        """The explicit grasp predicate (see :func:`grasp_succeeded`), optionally for a target keypoint."""
+        target = self.keypoint_vertices[keypoint] if keypoint else None
+        return grasp_succeeded(self.grippers[gripper], self.config.grippers, self.solver.positions(), target)
+
+    # ---- internals -----------------------------------------------------------------------------------------
+    def _topology(self, garment: GarmentMesh) -> ClothTopology:
+        key = id(garment)
+        if key not in self._topology_cache:
+            self._topology_cache = {key: build_topology(garment.vertices, garment.faces)}  # keep one: the current
+        return self._topology_cache[key]
+
+    def _sync_grasps(self, tips: dict[str, np.ndarray] | None = None) -> None:
+        n = self.solver.n_vertices
+        grasped_by = np.full(n, -1, dtype=np.int32)
+        offsets = np.zeros((n, 3))
+        x = self.solver.positions()
+        for index, g in enumerate(GRIPPERS):
+            ids = self.grippers[g].grasped
+            tip = (tips or {}).get(g, self.grippers[g].position)
+            grasped_by[ids] = index
+            offsets[ids] = x[ids] - tip
+        self.solver.set_grasp(grasped_by, offsets)
+
+    def _advance(self, starts: dict[str, np.ndarray], ends: dict[str, np.ndarray], steps: int = 1) -> None:
+        cfg, m = self.config, self.material
+        dt = cfg.control_dt_s / cfg.substeps
+        damping = float(np.exp(-m.damping_per_s * dt))
+        n = self.solver.n_vertices
+        edge = self._topology(self.garment).max_edge_m
+        for _ in range(steps):
+            # Search as often as the motion needs: about once per half thickness of the fastest free vertex's
+            # travel in the last step, at most `collision_detections` times per step.
+            searches = int(np.clip(np.ceil(self._last_motion_m / (0.5 * m.thickness_m)), 1, cfg.collision_detections))
+            detect_every = max(1, cfg.substeps // searches)
+            before = self.solver.positions()
+            for s in range(cfg.substeps):
+                if cfg.self_collision and s % detect_every == 0:
+                    # Candidates must cover how far cloth moves until the next search: from the last step's
+                    # largest free motion.
+                    motion = self._last_motion_m * detect_every / cfg.substeps
+                    reach = float(np.clip(m.thickness_m + 1.5 * motion, 1.5 * m.thickness_m, 0.03))
+                    self.solver.find_candidates(n, self.solver.n_faces, reach + 0.5 * edge, reach)
+                u = (s + 1) / cfg.substeps
+                left = starts["left"] + u * (ends["left"] - starts["left"])
+                right = starts["right"] + u * (ends["right"] - starts["right"])
+                self.solver.substep(n, dt, damping, cfg.gravity_m_s2, left, right, m.thickness_m,
+                                    int(cfg.self_collision), m.friction_static, m.friction_dynamic)  # fmt: skip
+            self.time_s += cfg.control_dt_s
+            if cfg.self_collision:
+                free = self.solver.grasped_mask() == 0
+                moved = np.linalg.norm(self.solver.positions() - before, axis=1)[free]
+                self._last_motion_m = float(moved.max()) if len(moved) else 0.0
+
+    def _settle(self, steps: int) -> None:
+        still = {g: self.grippers[g].position.copy() for g in GRIPPERS}
+        self._advance(still, still, steps)
+
+    def _random_drag(self, rng: np.random.Generator) -> None:
+        """Pinch a random vertex, lift it a little, drag it 5-15 cm in a random direction, let go."""
+        x = self.solver.positions()
+        vertex = int(rng.integers(len(x)))
+        angle = rng.uniform(0, 2 * np.pi)
+        distance = rng.uniform(0.05, 0.15)
+        tip = x[vertex] + (0.0, 0.0, 0.005)
+        lifted = tip + (0.0, 0.0, 0.04)
+        moved = lifted + distance * np.array([np.cos(angle), np.sin(angle), 0.0])
+        left = self.grippers["left"]
+        left.position = tip.copy()
+        rest = self.grippers["right"].position
+        for target, closed in ((tip, True), (lifted, True), (moved, True), (moved, False)):
+            action = np.concatenate([target, [float(closed)], rest, [0.0]])
+            for _ in range(6):
+                self.step(action)
+
+
+def _initial_pose(rest: np.ndarray, thickness: float, options: ResetOptions, rng: np.random.Generator):
+    """The flat layout centred on the table, layers apart by the collision thickness (the z profile clipped),
+    then (unless perfect) flipped, rotated, tilted and lifted to drop."""
+    x = rest - rest.mean(axis=0) * (1.0, 1.0, 0.0)
+    x[:, 2] = np.clip(x[:, 2], -0.5 * thickness, 0.5 * thickness)
+    flipped = False
+    if not options.perfect:
+        if rng.random() < options.flip_probability:
+            x = x * (-1.0, 1.0, -1.0)  # half a turn about the y axis: back up, left and right swap
+            flipped = True
+        if options.rotate:
+            x = x @ _rotation([0.0, 0.0, 1.0], rng.uniform(0, 2 * np.pi)).T
+        tilt_axis = np.array([*rng.normal(size=2), 0.0])
+        x = x @ _rotation(tilt_axis, np.radians(rng.uniform(0, options.max_tilt_deg))).T
+    x[:, 2] += 0.5 * thickness - x[:, 2].min()
+    if not options.perfect:
+        x[:, 2] += rng.uniform(*options.drop_height_m)
+    return x, flipped
+
+
+def _rotation(axis, angle: float) -> np.ndarray:
+    axis = np.asarray(axis, dtype=np.float64)
+    axis = axis / np.linalg.norm(axis)
+    k = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]])
+    return np.eye(3) + np.sin(angle) * k + (1 - np.cos(angle)) * (k @ k)

@@ -1,0 +1,177 @@
+"""The cloth simulator: stability over many randomized drops, stretch at rest, grasping, release, a half fold."""
+
+import multiprocessing
+
+import numpy as np
+import pytest
+
+from stages.garments import DEFAULT_TEMPLATES_DIR
+from stages.garments.mesh import MeshConfig, synthesize_mesh
+from stages.garments.template import load_template
+from stages.simulation.action import ACTION_DIM, make_action, parse_action
+from stages.simulation.backend import init_taichi
+from stages.simulation.env import ClothEnv, ResetOptions, SimConfig
+from stages.simulation.material import ClothMaterial, MaterialRanges
+from stages.simulation.quality import count_edge_face_crossings, stretch_ratios
+from stages.simulation.scripted import PARK, half_fold, move
+from tests.conftest import TEMPLATE_NAMES
+
+COARSE = MeshConfig(edge_length_m=0.045)  # ~700 vertices: the same physics, fast enough for hundreds of drops
+
+
+def garment(name: str, seed: int = 0, config: MeshConfig = MeshConfig()):
+    return synthesize_mesh(load_template(DEFAULT_TEMPLATES_DIR / f"{name}.yaml"), seed, config)
+
+
+@pytest.fixture(scope="module")
+def env() -> ClothEnv:
+    return ClothEnv()
+
+
+def _energy(env: ClothEnv) -> float:
+    """Kinetic + gravitational energy (J) of the cloth."""
+    mass = env._topology(env.garment).vertex_area_m2 * env.material.mass_per_area_kg_m2
+    x, v = env.solver.positions(), env.solver.velocities()
+    return float((0.5 * mass * (v**2).sum(axis=1)).sum() + (mass * 9.81 * x[:, 2]).sum())
+
+
+@pytest.mark.parametrize("name", TEMPLATE_NAMES)
+def test_randomized_drops_stay_finite_and_lose_energy(env, name):
+    meshes = [garment(name, s, COARSE) for s in range(4)]
+    options = ResetOptions(settle_steps=8, drags=(0, 0))  # drags add work: exercised in the determinism test
+    for seed in range(200):
+        mesh = meshes[seed % 4]
+        obs = env.reset(mesh, seed, ResetOptions(settle_steps=0, drags=(0, 0)))
+        start = _energy(env) + 1e-9
+        obs = env.reset(mesh, seed, options)
+        x = obs.vertices
+        assert np.isfinite(x).all() and np.isfinite(env.solver.velocities()).all(), f"seed {seed}"
+        assert x[:, 2].min() >= 0.0 and x[:, 2].max() < 0.6, f"seed {seed}: left the table region"
+        assert _energy(env) <= start + 1e-3, f"seed {seed}: energy grew"  # a drop only loses energy
+
+
+def test_flat_garment_rests_near_its_rest_lengths(env):
+    mesh = garment("tshirt_short")
+    obs = env.reset(mesh, 0, ResetOptions(perfect=True, settle_steps=30))
+    ratios = stretch_ratios(obs.vertices, env._topology(mesh))
+    assert np.abs(ratios - 1).mean() < 0.01 and np.percentile(ratios, 99) < 1.03
+    assert obs.vertices[:, 2].max() < 0.02, "a garment lies flat: its layers are only the collision gap apart"
+    assert np.abs(env.solver.velocities()).max() < 0.05
+    assert count_edge_face_crossings(obs.vertices, mesh.faces, env._topology(mesh)) == 0
+
+
+def test_lifting_a_grasped_corner_lifts_the_cloth_and_release_drops_it(env):
+    mesh = garment("tshirt_short", 1, COARSE)
+    env.reset(mesh, 0, ResetOptions(perfect=True, settle_steps=5))
+    corner = env.keypoints()["waist_left"]
+    tip = corner * (1, 1, 0) + (0, 0, 0.002)
+    list(move(env, tip, False, PARK, False))
+    obs = env.step(make_action(tip, True, PARK, False))
+    assert obs.grippers["left"].grasp_ok and env.grasp_ok("left", "waist_left")
+    lifted = tip + (0, 0, 0.3)
+    for obs in move(env, lifted, True, PARK, False):
+        pass
+    x = obs.vertices
+    assert abs(obs.keypoints["waist_left"][2] - lifted[2]) < 0.03, "the grasped corner follows the gripper"
+    assert x[:, 2].max() <= lifted[2] + 0.03, "the rest hangs below the gripper"
+    corner_vertex = mesh.keypoint_vertices["waist_left"][0]
+    near_corner = np.linalg.norm(mesh.vertices[:, :2] - mesh.vertices[corner_vertex, :2], axis=1) < 0.06
+    assert x[near_corner, 2].mean() > 0.2, "the cloth around the corner is lifted with it"
+    assert (x[:, 2] > 0.05).mean() > 0.1, "a good part of the garment is off the table"
+    obs = env.step(make_action(lifted, False, PARK, False))
+    assert len(obs.grippers["left"].grasped_vertices) == 0 and not obs.grippers["left"].grasp_ok
+    assert (env.solver.grasped_mask() == 0).all(), "release leaves no vertex attached"
+    for _ in range(20):
+        obs = env.step(make_action(lifted, False, PARK, False))
+    assert obs.vertices[:, 2].max() < 0.1, "released cloth falls back to the table"
+
+
+def test_closing_on_nothing_grasps_nothing(env):
+    mesh = garment("vest", 0, COARSE)
+    env.reset(mesh, 0, ResetOptions(perfect=True, settle_steps=2))
+    air = np.array([0.0, 0.0, 0.25])
+    list(move(env, air, False, PARK, False))
+    obs = env.step(make_action(air, True, PARK, False))
+    assert obs.grippers["left"].closed and not obs.grippers["left"].grasp_ok
+    assert len(obs.grippers["left"].grasped_vertices) == 0
+
+
+@pytest.mark.parametrize("name", ["tshirt_short", "hoodie"])
+def test_half_fold_keeps_layers_apart(env, name):
+    mesh = garment(name)
+    env.reset(mesh, 0, ResetOptions(perfect=True, settle_steps=5))
+    start = env.keypoints()
+    frames = half_fold(env)
+    x = frames[-1].vertices
+    travelled = frames[-1].keypoints["waist_left"][1] - start["waist_left"][1]
+    assert travelled > 0.8 * (start["shoulder_left"][1] - start["waist_left"][1]), "the hem is carried up to the top"
+    crossings = count_edge_face_crossings(x, mesh.faces, env._topology(mesh))
+    assert crossings <= 0.02 * len(mesh.faces), f"{crossings} edge-face crossings"  # stated tolerance: 2 % of faces
+    assert np.percentile(stretch_ratios(x, env._topology(mesh)), 99) < 1.15
+
+
+def test_same_seed_same_result_on_cpu(env):
+    mesh = garment("trousers", 2, COARSE)
+    runs = []
+    for _ in range(2):
+        env.reset(mesh, 7, ResetOptions(settle_steps=4, drags=(1, 1)))
+        runs.append(env.step(make_action(PARK, False, PARK, False)).vertices)
+    assert np.array_equal(runs[0], runs[1])
+    other = env.reset(mesh, 8, ResetOptions(settle_steps=4, drags=(1, 1))).vertices
+    assert not np.array_equal(runs[0], other)
+
+
+def test_flip_swaps_left_and_right_keypoint_names(env):
+    mesh = garment("tshirt_short", 0, COARSE)
+    flat = ResetOptions(rotate=False, max_tilt_deg=0, drop_height_m=(0.0, 0.0), drags=(0, 0), settle_steps=2)
+    obs = env.reset(mesh, 0, flat.model_copy(update={"flip_probability": 1.0}))
+    assert obs.flipped
+    assert obs.keypoints["sleeve_left_top"][0] < 0 < obs.keypoints["sleeve_right_top"][0]
+    assert set(env.keypoint_vertices["sleeve_left_top"]) == set(mesh.keypoint_vertices["sleeve_right_top"])
+    obs = env.reset(mesh, 0, flat.model_copy(update={"flip_probability": 0.0}))
+    assert not obs.flipped and obs.keypoints["sleeve_left_top"][0] < 0
+
+
+def test_action_layout_and_validation():
+    action = make_action([0.1, 0.2, 0.3], True, [0.4, 0.5, 0.6], False)
+    assert action.shape == (ACTION_DIM,) and action.tolist() == [0.1, 0.2, 0.3, 1.0, 0.4, 0.5, 0.6, 0.0]
+    parsed = parse_action(action)
+    assert parsed["left"][1] is True and parsed["right"][1] is False
+    with pytest.raises(ValueError, match="8 finite numbers"):
+        parse_action(np.zeros(7))
+    with pytest.raises(ValueError, match="8 finite numbers"):
+        parse_action(np.full(8, np.nan))
+
+
+def test_material_is_validated_and_ranges_sample_inside():
+    with pytest.raises(ValueError):
+        ClothMaterial(mass_per_area_kg_m2=-1)
+    with pytest.raises(ValueError, match="friction_dynamic"):
+        ClothMaterial(friction_static=0.3, friction_dynamic=0.5)
+    ranges = MaterialRanges()
+    for seed in range(20):
+        m = ranges.sample(np.random.default_rng(seed))
+        assert ranges.mass_per_area_kg_m2[0] <= m.mass_per_area_kg_m2 <= ranges.mass_per_area_kg_m2[1]
+        assert m.friction_dynamic <= m.friction_static
+
+
+def test_one_backend_per_process():
+    assert init_taichi("cpu") == "cpu"  # again: a no-op
+    with pytest.raises(RuntimeError, match="cannot switch"):
+        init_taichi("cuda")
+
+
+def _spawned_worker(queue):
+    env = ClothEnv(SimConfig(substeps=5))
+    obs = env.reset(garment("vest", 0, COARSE), 3, ResetOptions(settle_steps=2, drags=(0, 0)))
+    queue.put(bool(np.isfinite(obs.vertices).all()))
+
+
+def test_spawned_workers_each_run_their_own_simulator():
+    context = multiprocessing.get_context("spawn")
+    queue = context.Queue()
+    worker = context.Process(target=_spawned_worker, args=(queue,))
+    worker.start()
+    assert queue.get(timeout=120) is True
+    worker.join(timeout=60)
+    assert worker.exitcode == 0
