@@ -105,6 +105,31 @@ def cmd_meshes(args: argparse.Namespace) -> int:
     return 1 if invalid else 0
 
 
+def cmd_sim(args: argparse.Namespace) -> int:
+    from stages.garments.generate import garment_seed
+    from stages.garments.io import load_garment
+    from stages.garments.mesh import synthesize_mesh
+    from stages.garments.template import TemplateError, load_template
+    from stages.simulation.env import ClothEnv, SimConfig
+    from stages.simulation.recording import record, write_recording
+
+    if args.garment:
+        garment = load_garment(args.garment)
+    else:
+        try:
+            template = load_template(_template_path(args.template))
+        except TemplateError as exc:
+            raise SystemExit(f"foldnet: {exc}") from None
+        garment = synthesize_mesh(template, garment_seed(args.seed, 0))
+    env = ClothEnv(SimConfig(self_collision=not args.no_self_collision))
+    recording = record(env, garment, args.motion, args.seed, steps=args.steps)
+    files = write_recording(recording, garment, Path(args.out))
+    print(f"{args.motion} of {garment.template}: {len(recording.times_s)} frames, {recording.times_s[-1]:.2f} s")
+    for path in files:
+        print(f"  {path}")
+    return 0
+
+
 def cmd_lineage(args: argparse.Namespace) -> int:
     from storage import ArtifactStore, format_lineage, lineage, resolve_data_root
 
@@ -146,6 +171,17 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", required=True, help="output folder (one sub-folder per garment)")
     p.add_argument("--edge-length", type=float, help="mesh edge length in metres (default 0.023)")
     p.set_defaults(func=cmd_meshes)
+
+    p = sub.add_parser("sim", help="drop, drag or half-fold a garment in the cloth simulator; write the frames")
+    source = p.add_mutually_exclusive_group(required=True)
+    source.add_argument("--garment", help="a garment folder (from `foldnet meshes` or the store)")
+    source.add_argument("--template", help="template name or .yaml path: simulate a freshly sampled garment")
+    p.add_argument("--motion", choices=["drop", "drag", "fold"], default="drop")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--steps", type=int, default=40, help="settling steps after a drop (0.05 s each)")
+    p.add_argument("--no-self-collision", action="store_true")
+    p.add_argument("--out", required=True)
+    p.set_defaults(func=cmd_sim)
 
     p = sub.add_parser("lineage", help="print an artifact's ancestors and descendants")
     _data_flag(p)

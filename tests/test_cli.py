@@ -60,3 +60,16 @@ def test_demo_end_to_end_then_lineage(tmp_path):
 
     instance = DagsterInstance.from_config(str(data / "dagster"))
     assert len(instance.get_runs()) == 5
+
+
+def test_sim_command_writes_frames_and_pictures(tmp_path):
+    import numpy as np
+
+    garments = tmp_path / "garments"
+    assert main(["meshes", "--template", "vest", "--count", "1", "--out", str(garments), "--edge-length", "0.05"]) == 0
+    out = tmp_path / "sim"
+    assert main(["sim", "--garment", str(garments / "vest_0000"), "--motion", "drop", "--steps", "5", "--out", str(out)]) == 0
+    frames = np.load(out / "frames.npz")
+    assert frames["positions"].shape[0] == 6 and np.isfinite(frames["positions"]).all()
+    assert json.loads((out / "info.json").read_text())["motion"] == "drop"
+    assert (out / "strip.png").read_bytes().startswith(b"\x89PNG")
