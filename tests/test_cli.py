@@ -68,7 +68,8 @@ def test_sim_command_writes_frames_and_pictures(tmp_path):
     garments = tmp_path / "garments"
     assert main(["meshes", "--template", "vest", "--count", "1", "--out", str(garments), "--edge-length", "0.05"]) == 0
     out = tmp_path / "sim"
-    assert main(["sim", "--garment", str(garments / "vest_0000"), "--motion", "drop", "--steps", "5", "--out", str(out)]) == 0
+    argv = ["sim", "--garment", str(garments / "vest_0000"), "--motion", "drop", "--steps", "5", "--out", str(out)]
+    assert main(argv) == 0
     frames = np.load(out / "frames.npz")
     assert frames["positions"].shape[0] == 6 and np.isfinite(frames["positions"]).all()
     assert json.loads((out / "info.json").read_text())["motion"] == "drop"

@@ -20,6 +20,9 @@ from .material import ClothMaterial, MaterialRanges
 from .topology import ClothTopology, build_topology
 
 
+_UNKNOWN_MOTION_M = 0.05  # assumed cloth travel per step before the first step has been measured
+
+
 class SimConfig(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True)
 
@@ -78,14 +81,14 @@ class ClothEnv:
         from .solver import ClothSolver  # after ti.init
 
         self.solver = ClothSolver()
-        self._topology_cache: dict[int, ClothTopology] = {}
+        self._topology_cache: tuple[GarmentMesh, ClothTopology] | None = None
         self.garment: GarmentMesh | None = None
         self.material = config.material
         self.grippers = {g: Gripper(g, np.array(HOME_M)) for g in GRIPPERS}
         self.keypoint_vertices: dict[str, tuple[int, ...]] = {}
         self.flipped = False
         self.time_s = 0.0
-        self._last_motion_m = 0.05  # unknown at the start of an episode: assume fast
+        self._last_motion_m = _UNKNOWN_MOTION_M
 
     # ---- episode -------------------------------------------------------------------------------------------
     def reset(self, garment: GarmentMesh, seed: int, options: ResetOptions = ResetOptions()) -> Observation:
@@ -106,7 +109,7 @@ class ClothEnv:
         self.solver.load(topology, positions, m.mass_per_area_kg_m2, m.stretch_compliance_m_per_n,
                          m.bend_compliance_m_per_n)  # fmt: skip
         self.time_s = 0.0
-        self._last_motion_m = 0.05
+        self._last_motion_m = _UNKNOWN_MOTION_M
         for g in self.grippers.values():
             g.closed, g.grasped = False, np.zeros(0, dtype=np.int64)
             g.position = np.array(HOME_M)
@@ -162,10 +165,10 @@ class ClothEnv:
 
     # ---- internals -----------------------------------------------------------------------------------------
     def _topology(self, garment: GarmentMesh) -> ClothTopology:
-        key = id(garment)
-        if key not in self._topology_cache:
-            self._topology_cache = {key: build_topology(garment.vertices, garment.faces)}  # keep one: the current
-        return self._topology_cache[key]
+        """The current garment's topology, built once per garment (episodes usually repeat a garment)."""
+        if self._topology_cache is None or self._topology_cache[0] is not garment:
+            self._topology_cache = (garment, build_topology(garment.vertices, garment.faces))
+        return self._topology_cache[1]
 
     def _sync_grasps(self, tips: dict[str, np.ndarray] | None = None) -> None:
         n = self.solver.n_vertices
@@ -190,7 +193,7 @@ class ClothEnv:
             # travel in the last step, at most `collision_detections` times per step.
             searches = int(np.clip(np.ceil(self._last_motion_m / (0.5 * m.thickness_m)), 1, cfg.collision_detections))
             detect_every = max(1, cfg.substeps // searches)
-            before = self.solver.positions()
+            before = self.solver.positions() if cfg.self_collision else None
             for s in range(cfg.substeps):
                 if cfg.self_collision and s % detect_every == 0:
                     # Candidates must cover how far cloth moves until the next search: from the last step's
@@ -204,9 +207,10 @@ class ClothEnv:
                 self.solver.substep(n, dt, damping, cfg.gravity_m_s2, left, right, m.thickness_m,
                                     int(cfg.self_collision), m.friction_static, m.friction_dynamic)  # fmt: skip
             self.time_s += cfg.control_dt_s
-            if cfg.self_collision:
-                free = self.solver.grasped_mask() == 0
-                moved = np.linalg.norm(self.solver.positions() - before, axis=1)[free]
+            if before is not None:
+                moved = np.linalg.norm(self.solver.positions() - before, axis=1)
+                for g in self.grippers.values():
+                    moved[g.grasped] = 0.0  # held vertices move with the gripper, not into other cloth
                 self._last_motion_m = float(moved.max()) if len(moved) else 0.0
 
     def _settle(self, steps: int) -> None:

@@ -62,8 +62,10 @@ def write_recording(recording: Recording, garment: GarmentMesh, out: Path, pictu
     np.savez_compressed(out / "frames.npz", positions=recording.positions, faces=garment.faces,
                         times_s=recording.times_s, grippers=recording.grippers)  # fmt: skip
     picks = np.linspace(0, len(recording.positions) - 1, pictures).round().astype(int)
-    shots = [snapshot(recording.positions[i], garment.faces, garment.face_layer, 240, grippers=list(recording.grippers[i]))
-             for i in picks]  # fmt: skip
+    shots = [
+        snapshot(recording.positions[i], garment.faces, garment.face_layer, 240, grippers=list(recording.grippers[i]))
+        for i in picks
+    ]
     strip = Image.new("RGB", (shots[0].width, shots[0].height * len(shots)), "white")
     for k, shot in enumerate(shots):
         strip.paste(shot, (0, k * shot.height))
