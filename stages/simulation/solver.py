@@ -76,6 +76,12 @@ class ClothSolver:
         self.slot_start = ti.field(ti.i32, _HASH_SLOTS + 1)
         self.slot_fill = ti.field(ti.i32, _HASH_SLOTS)
         self.hashed_faces = ti.field(ti.i32, F * _CELLS_PER_FACE)
+        # per-face data computed once per search: corner a, unit normal, edges, projection basis
+        self.face_a = ti.Vector.field(3, ti.f32, F)
+        self.face_normal = ti.Vector.field(3, ti.f32, F)
+        self.face_e0 = ti.Vector.field(3, ti.f32, F)
+        self.face_e1 = ti.Vector.field(3, ti.f32, F)
+        self.face_basis = ti.Vector.field(4, ti.f32, F)  # d00, d01, d11, 1/det (0 when degenerate)
         self.candidate = ti.field(ti.i32, (V, K))
         self.candidate_distance = ti.field(ti.f32, (V, K))
         self.candidate_side = ti.field(ti.f32, (V, K))
@@ -235,6 +241,21 @@ class ClothSolver:
                 self.previous[i, k] = self.candidate[i, k]
                 self.previous_side[i, k] = self.candidate_side[i, k]
         ti.loop_config(serialize=_SERIAL)
+        ti.loop_config(serialize=_SERIAL)
+        for f in range(n_faces):
+            t = self.face[f]
+            a = self.x[t[0]]
+            e0, e1 = self.x[t[1]] - a, self.x[t[2]] - a
+            normal = e0.cross(e1)
+            ln = normal.norm()
+            d00, d01, d11 = e0.dot(e0), e0.dot(e1), e1.dot(e1)
+            det = d00 * d11 - d01 * d01
+            inv = 0.0
+            if ln > _EPS and det > _EPS * _EPS:
+                inv = 1.0 / det
+            self.face_a[f], self.face_e0[f], self.face_e1[f] = a, e0, e1
+            self.face_normal[f] = normal / ti.max(ln, _EPS)
+            self.face_basis[f] = ti.Vector([d00, d01, d11, inv])
         for s in range(_HASH_SLOTS):
             self.slot_count[s] = 0
         ti.loop_config(serialize=_SERIAL)
@@ -265,22 +286,23 @@ class ClothSolver:
             end = ti.min(self.slot_start[s + 1], self.max_faces * _CELLS_PER_FACE)
             for q in range(self.slot_start[s], end):
                 f = self.hashed_faces[q]
-                t = self.face[f]
-                if t[0] != i and t[1] != i and t[2] != i:
-                    a, b, c = self.x[t[0]], self.x[t[1]], self.x[t[2]]
-                    normal = (b - a).cross(c - a)
-                    ln = normal.norm()
-                    if ln > _EPS:
-                        signed = (self.x[i] - a).dot(normal / ln)
-                        if ti.abs(signed) < reach and _barycentric(self.x[i], a, b, c).min() >= -0.05:
-                            if not self._rest_neighbours(i, t):
-                                # A pair already in contact keeps its side, so a vertex that sank into a face
-                                # is pushed back out rather than locked in on the wrong side.
-                                side = 1.0 if signed >= 0 else -1.0
-                                for k in range(self.n_previous[i]):
-                                    if self.previous[i, k] == f:
-                                        side = self.previous_side[i, k]
-                                count = self._insert_candidate(i, count, f, ti.abs(signed), side)
+                d = self.x[i] - self.face_a[f]
+                signed = d.dot(self.face_normal[f])
+                basis = self.face_basis[f]
+                if ti.abs(signed) < reach and basis[3] != 0.0:
+                    d20, d21 = d.dot(self.face_e0[f]), d.dot(self.face_e1[f])
+                    v = (basis[2] * d20 - basis[1] * d21) * basis[3]
+                    w = (basis[0] * d21 - basis[1] * d20) * basis[3]
+                    t = self.face[f]
+                    if ti.min(v, w, 1.0 - v - w) >= -0.05 and t[0] != i and t[1] != i and t[2] != i:
+                        if not self._rest_neighbours(i, t):
+                            # A pair already in contact keeps its side, so a vertex that sank into a face
+                            # is pushed back out rather than locked in on the wrong side.
+                            side = 1.0 if signed >= 0 else -1.0
+                            for k in range(self.n_previous[i]):
+                                if self.previous[i, k] == f:
+                                    side = self.previous_side[i, k]
+                            count = self._insert_candidate(i, count, f, ti.abs(signed), side)
             self.n_candidates[i] = count
         return dropped
 
