@@ -131,10 +131,6 @@ class ClothSolver:
     def velocities(self) -> np.ndarray:
         return self.v.to_numpy()[: self.n_vertices].astype(np.float64)
 
-    def set_state(self, positions: np.ndarray, velocities: np.ndarray | None = None) -> None:
-        self.x.from_numpy(_pad(positions, self.max_vertices))
-        self.v.from_numpy(_pad(velocities if velocities is not None else np.zeros_like(positions), self.max_vertices))
-
     def grasped_mask(self) -> np.ndarray:
         """Per vertex: 1 while held by a gripper."""
         return (self.grasped_by.to_numpy()[: self.n_vertices] >= 0).astype(np.int8)
@@ -228,11 +224,11 @@ class ClothSolver:
 
     # ---- collision candidates, once per control step -------------------------------------------------------
     @ti.kernel
-    def find_candidates(self, n: ti.i32, n_faces: ti.i32, cell: ti.f32, reach: ti.f32) -> ti.i32:
+    def find_candidates(self, n: ti.i32, n_faces: ti.i32, cell: ti.f32, reach: ti.f32):
         """Faces within ``reach`` of each vertex (projection inside the face), its rest-pose neighbours excluded.
 
         Each face is hashed into every cell its bounding box (grown by ``reach``) touches, so a vertex looks in
-        its own cell only. Returns the number of face-cell entries dropped for lack of room (0 normally).
+        its own cell only (a face touches at most 27 cells, which the entry buffer has room for).
         """
         ti.loop_config(serialize=_SERIAL)
         for i in range(n):
@@ -269,22 +265,16 @@ class ClothSolver:
         ti.loop_config(serialize=_SERIAL)
         for s in range(_HASH_SLOTS):
             self.slot_fill[s] = self.slot_start[s]
-        dropped = 0
         ti.loop_config(serialize=_SERIAL)
-        for f in range(n_faces):  # serial: the fill order, hence the candidates, is reproducible
+        for f in range(n_faces):  # candidates are ranked by (distance, face id): the fill order does not matter
             lo, hi = self._face_cells(f, cell, reach)
             for c in ti.grouped(ti.ndrange((lo[0], hi[0] + 1), (lo[1], hi[1] + 1), (lo[2], hi[2] + 1))):
-                slot = ti.atomic_add(self.slot_fill[_cell_hash(c)], 1)
-                if slot < self.max_faces * _CELLS_PER_FACE:
-                    self.hashed_faces[slot] = f
-                else:
-                    dropped += 1
+                self.hashed_faces[ti.atomic_add(self.slot_fill[_cell_hash(c)], 1)] = f
         ti.loop_config(serialize=_SERIAL)
         for i in range(n):
             count = 0
             s = _cell_hash(ti.floor(self.x[i] / cell, ti.i32))
-            end = ti.min(self.slot_start[s + 1], self.max_faces * _CELLS_PER_FACE)
-            for q in range(self.slot_start[s], end):
+            for q in range(self.slot_start[s], self.slot_start[s + 1]):
                 f = self.hashed_faces[q]
                 d = self.x[i] - self.face_a[f]
                 signed = d.dot(self.face_normal[f])
@@ -304,7 +294,6 @@ class ClothSolver:
                                     side = self.previous_side[i, k]
                             count = self._insert_candidate(i, count, f, ti.abs(signed), side)
             self.n_candidates[i] = count
-        return dropped
 
     @ti.func
     def _rest_neighbours(self, i, t):
