@@ -51,8 +51,8 @@ def vertices_in_jaws(positions: np.ndarray, tip: np.ndarray, config: GripperConf
 def grasp_succeeded(
     gripper: Gripper, config: GripperConfig, positions: np.ndarray, target_vertices=None, tolerance_m: float = 0.03
 ) -> bool:
-    """A grasp holds at least ``min_grasped_vertices``; with a target keypoint, one of its vertices moves with
-    the gripper (it is held, or stays within ``tolerance_m`` of the tip's displacement since closing)."""
+    """A grasp holds at least ``min_grasped_vertices``; with a target keypoint, one of its vertices is held or
+    lies within ``tolerance_m`` of a held vertex (so it moves with the gripper)."""
     if not gripper.closed or len(gripper.grasped) < config.min_grasped_vertices:
         return False
     if target_vertices is None:
@@ -60,6 +60,6 @@ def grasp_succeeded(
     target = np.asarray(list(target_vertices), dtype=np.int64)
     if np.isin(target, gripper.grasped).any():
         return True
-    nearest_held = positions[gripper.grasped]
-    gaps = np.linalg.norm(positions[target][:, None, :] - nearest_held[None, :, :], axis=2).min()
-    return bool(gaps <= tolerance_m)
+    held = positions[gripper.grasped]
+    gap = np.linalg.norm(positions[target][:, None, :] - held[None, :, :], axis=2).min()
+    return bool(gap <= tolerance_m)
