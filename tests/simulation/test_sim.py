@@ -68,6 +68,7 @@ def test_lifting_a_grasped_corner_lifts_the_cloth_and_release_drops_it(env):
     list(move(env, tip, False, PARK, False))
     obs = env.step(make_action(tip, True, PARK, False))
     assert obs.grippers["left"].grasp_ok and env.grasp_ok("left", "waist_left")
+    assert not env.grasp_ok("left", "waist_right"), "the far corner is not in this grasp"
     lifted = tip + (0, 0, 0.3)
     for obs in move(env, lifted, True, PARK, False):
         pass
