@@ -9,11 +9,12 @@ from dataclasses import dataclass
 
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field
+from scipy.spatial.transform import Rotation
 
 from stages.garments.keypoints import mirror_name
 from stages.garments.mesh import GarmentMesh
 
-from .action import GRIPPERS, parse_action
+from .action import GRIPPERS, make_action, parse_action
 from .backend import Backend, init_taichi
 from .grippers import HOME_M, Gripper, GripperConfig, grasp_succeeded, vertices_in_jaws
 from .material import ClothMaterial, MaterialRanges
@@ -226,13 +227,11 @@ class ClothEnv:
         tip = x[vertex] + (0.0, 0.0, 0.005)
         lifted = tip + (0.0, 0.0, 0.04)
         moved = lifted + distance * np.array([np.cos(angle), np.sin(angle), 0.0])
-        left = self.grippers["left"]
-        left.position = tip.copy()
-        rest = self.grippers["right"].position
+        self.grippers["left"].position = tip.copy()  # the drag is set-up, not part of the episode: no travel
+        idle = self.grippers["right"].position
         for target, closed in ((tip, True), (lifted, True), (moved, True), (moved, False)):
-            action = np.concatenate([target, [float(closed)], rest, [0.0]])
             for _ in range(6):
-                self.step(action)
+                self.step(make_action(target, closed, idle, False))
 
 
 def _initial_pose(rest: np.ndarray, thickness: float, options: ResetOptions, rng: np.random.Generator):
@@ -246,17 +245,11 @@ def _initial_pose(rest: np.ndarray, thickness: float, options: ResetOptions, rng
             x = x * (-1.0, 1.0, -1.0)  # half a turn about the y axis: back up, left and right swap
             flipped = True
         if options.rotate:
-            x = x @ _rotation([0.0, 0.0, 1.0], rng.uniform(0, 2 * np.pi)).T
+            x = Rotation.from_rotvec([0.0, 0.0, rng.uniform(0, 2 * np.pi)]).apply(x)
         tilt_axis = np.array([*rng.normal(size=2), 0.0])
-        x = x @ _rotation(tilt_axis, np.radians(rng.uniform(0, options.max_tilt_deg))).T
+        tilt = np.radians(rng.uniform(0, options.max_tilt_deg))
+        x = Rotation.from_rotvec(tilt * tilt_axis / np.linalg.norm(tilt_axis)).apply(x)
     x[:, 2] += 0.5 * thickness - x[:, 2].min()
     if not options.perfect:
         x[:, 2] += rng.uniform(*options.drop_height_m)
     return x, flipped
-
-
-def _rotation(axis, angle: float) -> np.ndarray:
-    axis = np.asarray(axis, dtype=np.float64)
-    axis = axis / np.linalg.norm(axis)
-    k = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]])
-    return np.eye(3) + np.sin(angle) * k + (1 - np.cos(angle)) * (k @ k)
