@@ -175,10 +175,11 @@ class ClothSolver:
                     self.x[j] -= self.w[j] * step
 
         if self_collision:
+            ti.loop_config(serialize=_SERIAL)
             for i in range(n):
                 self.dx[i] = ti.Vector([0.0, 0.0, 0.0])
                 self.contacts[i] = 0.0
-            ti.loop_config(serialize=_SERIAL)  # serial: corrections also go to the face's vertices
+            ti.loop_config(serialize=_SERIAL)  # corrections also go to the face's vertices (atomic when parallel)
             for i in range(n):  # vertex-triangle: restore `thickness` on the side recorded at detection
                 for k in range(self.n_candidates[i]):
                     f = self.face[self.candidate[i, k]]
