@@ -1,0 +1,19 @@
+#!/bin/sh
+# System libraries FoldNet needs beyond pip: headless OpenGL for the renderer (EGL + Mesa's llvmpipe, which the
+# NVIDIA driver replaces when present). Called by the README's setup commands; safe to run again.
+set -e
+PACKAGES="libegl1 libgl1-mesa-dri"
+missing=""
+for p in $PACKAGES; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"
+done
+[ -z "$missing" ] && exit 0
+if ! command -v apt-get >/dev/null 2>&1; then
+    echo "install-system-packages: no apt-get here; install headless EGL + Mesa yourself (Debian names:$missing)" >&2
+    exit 0
+fi
+SUDO=""
+[ "$(id -u)" -ne 0 ] && SUDO="sudo"
+echo "installing system packages:$missing"
+$SUDO apt-get update -q >/dev/null
+DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -q $missing >/dev/null

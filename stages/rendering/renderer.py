@@ -1,0 +1,323 @@
+"""Headless rasterizer for garments on a table: moderngl on an EGL context.
+
+On a CPU-only machine EGL gives Mesa's llvmpipe; with an NVIDIA driver the same code runs on the GPU. One
+:class:`Renderer` owns one GL context (create one per process, like the simulator). A garment is uploaded once
+(:meth:`Renderer.set_garment`: topology, UVs, texture); each frame only its vertex positions and normals change.
+
+Render vertices are the distinct (mesh vertex, uv) corners, so a seam vertex, which has one uv per layer, is
+drawn twice with the same position: the welded simulation mesh stays welded on screen.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Sequence
+
+import moderngl
+import numpy as np
+import scipy.sparse as sp
+from PIL import Image
+
+from stages.garments.mesh import GarmentMesh
+
+from .camera import PinholeCamera
+from .scene import Scene
+
+_FLIP_ROWS = np.diag([1.0, -1.0, 1.0, 1.0])  # renders the image upside down: framebuffer row 0 = image top
+_MIPMAP_LEVELS = 3
+_GARMENT_MASK = 1.0  # what garment fragments write to the mask attachment
+_JAW_HALF_OPEN_M, _JAW_HALF_CLOSED_M = 0.04, 0.008  # gripper finger offsets from the tip centre
+
+_VERTEX_SHADER = """
+#version 330
+uniform mat4 view_proj;
+uniform vec3 light_dir;      // towards the light, unit, world frame
+uniform float intensity;
+uniform float ambient;
+in vec3 in_position;
+in vec3 in_normal;
+in vec2 in_uv;
+out vec2 v_uv;
+out vec2 v_light;  // light reaching the outside (x) and the inside (y) of the surface
+void main() {
+    // Per-vertex (Gouraud) lighting: the meshes are dense, and every varying costs llvmpipe per triangle.
+    float lambert = dot(normalize(in_normal), light_dir);
+    v_light = ambient + intensity * vec2(max(lambert, 0.0), max(-lambert, 0.0));
+    v_uv = in_uv;
+    gl_Position = view_proj * vec4(in_position, 1.0);
+}
+"""
+
+_FRAGMENT_SHADER = """
+#version 330
+uniform sampler2D albedo;
+uniform float inside_shade;  // 1 for surfaces that look the same from both sides
+uniform float mask_value;    // written to the mask attachment: 1 for the garment
+uniform vec3 tint;           // multiplies the texture (white for textured surfaces)
+in vec2 v_uv;
+in vec2 v_light;
+layout(location = 0) out vec3 f_colour;
+layout(location = 1) out float f_mask;
+void main() {
+    float light = gl_FrontFacing ? v_light.x : v_light.y * inside_shade;
+    f_colour = texture(albedo, v_uv).rgb * tint * light;
+    f_mask = mask_value;
+}
+"""
+
+_BACKGROUND_VS = """
+#version 330
+in vec2 in_xy;
+out vec2 v_uv;
+void main() { v_uv = vec2(in_xy.x * 0.5 + 0.5, 0.5 - in_xy.y * 0.5); gl_Position = vec4(in_xy, 1.0, 1.0); }
+"""
+_BACKGROUND_FS = """
+#version 330
+uniform sampler2D image;
+in vec2 v_uv;
+layout(location = 0) out vec3 f_colour;
+layout(location = 1) out float f_mask;
+void main() { f_colour = texture(image, v_uv).rgb; f_mask = 0.0; }
+"""
+
+
+class RendererUnavailable(RuntimeError):
+    """No headless OpenGL: the message says which system packages provide it."""
+
+
+@dataclass(frozen=True)
+class GripperPose:
+    position_m: tuple[float, float, float]  # the jaw centre (tip), world frame
+    closed: bool = False
+
+
+@dataclass(frozen=True)
+class RenderResult:
+    rgb: np.ndarray  # (H, W, 3) uint8, row 0 at the top
+    depth_m: np.ndarray | None  # (H, W) float32 distance along the optical axis; inf where nothing was drawn
+    mask: np.ndarray | None  # (H, W) bool, garment pixels
+
+
+def corner_table(mesh: GarmentMesh) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Distinct (vertex, uv) corners of ``mesh``: their vertex ids, uv ids and the faces re-indexed to them."""
+    pairs = np.stack([mesh.faces.ravel(), mesh.face_uv.ravel()], axis=1).astype(np.int64)
+    unique, inverse = np.unique(pairs, axis=0, return_inverse=True)
+    return unique[:, 0], unique[:, 1], inverse.reshape(-1, 3).astype(np.int32)
+
+
+class NormalGather:
+    """Area-weighted vertex normals of a fixed topology, evaluated at chosen vertices (unit, float32).
+
+    The vertex-face incidence is a sparse matrix built once, so a frame costs one sparse product.
+    """
+
+    def __init__(self, faces: np.ndarray, n_vertices: int, at_vertices: np.ndarray | None = None):
+        rows = faces.T.ravel()  # corner-major: every face once per corner
+        cols = np.tile(np.arange(len(faces)), 3)
+        incidence = sp.csr_matrix((np.ones(len(rows), np.float32), (rows, cols)), shape=(n_vertices, len(faces)))
+        self._incidence = incidence if at_vertices is None else incidence[at_vertices]
+        self._faces = faces
+
+    def __call__(self, vertices: np.ndarray) -> np.ndarray:
+        v = vertices.astype(np.float32, copy=False)
+        f = self._faces
+        face_n = np.cross(v[f[:, 1]] - v[f[:, 0]], v[f[:, 2]] - v[f[:, 0]])
+        normals = np.asarray(self._incidence @ face_n, dtype=np.float32)
+        length = np.linalg.norm(normals, axis=1, keepdims=True)
+        np.maximum(length, 1e-12, out=length)
+        return normals / length
+
+
+def vertex_normals(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
+    """Area-weighted unit vertex normals."""
+    return NormalGather(faces, len(vertices))(vertices)
+
+
+def _unit_box() -> np.ndarray:
+    """36 vertices (position, normal) of the box [-1, 1]^3, two triangles per side."""
+    rows = []
+    for axis in range(3):
+        for sign in (-1.0, 1.0):
+            normal = np.zeros(3)
+            normal[axis] = sign
+            u, w = [a for a in range(3) if a != axis]
+            quad = []
+            for du, dw in ((-1, -1), (1, -1), (1, 1), (-1, 1)):
+                p = np.zeros(3)
+                p[axis], p[u], p[w] = sign, du, dw
+                quad.append(p)
+            rows += [np.concatenate([quad[i], normal]) for i in (0, 1, 2, 0, 2, 3)]
+    return np.array(rows, dtype=np.float32)
+
+
+_UNIT_BOX = _unit_box()
+_PALM_OFFSET_M, _PALM_HALF_M = (0.0, 0.0, 0.07), (0.05, 0.02, 0.015)
+_FINGER_OFFSET_Z_M, _FINGER_HALF_M = 0.03, (0.006, 0.015, 0.03)
+
+
+def gripper_geometry(grippers: Sequence[GripperPose]) -> np.ndarray:
+    """Palm and two fingers per gripper as boxes: (36 * 3 * len(grippers), 6) position + normal rows."""
+    centres, halves = [], []
+    for g in grippers:
+        tip = np.asarray(g.position_m, dtype=np.float32)
+        gap = _JAW_HALF_CLOSED_M if g.closed else _JAW_HALF_OPEN_M
+        centres += [tip + _PALM_OFFSET_M, tip + (-gap, 0, _FINGER_OFFSET_Z_M), tip + (gap, 0, _FINGER_OFFSET_Z_M)]
+        halves += [_PALM_HALF_M, _FINGER_HALF_M, _FINGER_HALF_M]
+    if not centres:
+        return np.zeros((0, 6), np.float32)
+    centres, halves = np.float32(centres)[:, None], np.float32(halves)[:, None]
+    positions = _UNIT_BOX[None, :, :3] * halves + centres
+    normals = np.broadcast_to(_UNIT_BOX[None, :, 3:], positions.shape)
+    return np.concatenate([positions, normals], axis=2).reshape(-1, 6)
+
+
+class Renderer:
+    """Renders RGB, depth and a garment mask for one camera size; the camera pose may change per frame.
+
+    The image is rasterized upside down (flipped projection, clockwise front faces) so that the framebuffer's
+    first row is the image's top row and readback needs no flip. Draw order is front to back (garment,
+    grippers, table, then the background at the far plane) so hidden fragments fail the depth test early.
+    """
+
+    def __init__(self, camera: PinholeCamera, scene: Scene | None = None):
+        try:
+            self.ctx = moderngl.create_context(standalone=True, backend="egl")
+        except Exception as exc:  # moderngl raises plain Exceptions for a missing libEGL / driver
+            raise RendererUnavailable(
+                f"cannot create a headless OpenGL (EGL) context: {exc}. On Debian/Ubuntu install the packages "
+                "libegl1 and libgl1-mesa-dri (the README's setup command does)."
+            ) from exc
+        self.camera = camera
+        self.scene = scene or Scene()
+        size = (camera.width_px, camera.height_px)
+        self._depth = self.ctx.depth_texture(size)
+        self.fbo = self.ctx.framebuffer(
+            color_attachments=[self.ctx.renderbuffer(size, components=3), self.ctx.renderbuffer(size, components=1)],
+            depth_attachment=self._depth,
+        )
+        self.ctx.front_face = "cw"  # the flipped projection mirrors the winding
+        self.ctx.depth_func = "<="  # the background quad sits exactly on the far plane
+        self._program = self.ctx.program(vertex_shader=_VERTEX_SHADER, fragment_shader=_FRAGMENT_SHADER)
+        self._bg_program = self.ctx.program(vertex_shader=_BACKGROUND_VS, fragment_shader=_BACKGROUND_FS)
+        light = np.asarray(self.scene.light.direction, np.float64)
+        self._program["light_dir"].value = tuple(-light / np.linalg.norm(light))
+        self._program["intensity"].value = self.scene.light.intensity
+        self._program["ambient"].value = self.scene.light.ambient
+        self._white = self._texture(Image.new("RGB", (1, 1), "white"), mipmaps=False)
+        self._init_static_scene()
+        self._garment_vao = None
+        self._view_proj_camera = None
+        self._gripper_buffer = self.ctx.buffer(reserve=36 * 3 * 2 * 24 * 4, dynamic=True)
+        self._gripper_vao = self.ctx.vertex_array(
+            self._program, [(self._gripper_buffer, "3f 3f", "in_position", "in_normal")]
+        )
+
+    # -- setup ---------------------------------------------------------------------------------------------
+    def _texture(self, image: Image.Image, mipmaps: bool = True) -> moderngl.Texture:
+        img = image.convert("RGB").transpose(Image.Transpose.FLIP_TOP_BOTTOM)  # GL's row 0 is v = 0
+        tex = self.ctx.texture(img.size, 3, img.tobytes())
+        if mipmaps:  # trilinear; anisotropic filtering doubled llvmpipe's fill cost for little visible gain
+            # Few levels: coarse levels would blend the atlas' front and back halves across u = 0.5.
+            tex.build_mipmaps(0, _MIPMAP_LEVELS)
+            tex.filter = (moderngl.LINEAR_MIPMAP_LINEAR, moderngl.LINEAR)
+        return tex
+
+    def _init_static_scene(self) -> None:
+        quad = np.array([-1, -1, 1, -1, 1, 1, -1, -1, 1, 1, -1, 1], dtype=np.float32)
+        self._bg_vao = self.ctx.vertex_array(self._bg_program, [(self.ctx.buffer(quad.tobytes()), "2f", "in_xy")])
+        self._bg_texture = self._texture(self.scene.background.image(), mipmaps=False)
+        self._bg_texture.filter = (moderngl.LINEAR, moderngl.LINEAR)
+        table = self.scene.table
+        h = table.size_m / 2
+        rows = [(x, y, 0.0, 0.0, 0.0, 1.0, u, v) for x, y, u, v in
+                ((-h, -h, 0, 0), (h, -h, 1, 0), (h, h, 1, 1), (-h, -h, 0, 0), (h, h, 1, 1), (-h, h, 0, 1))]  # fmt: skip
+        buf = self.ctx.buffer(np.array(rows, dtype=np.float32).tobytes())
+        self._table_vao = self.ctx.vertex_array(self._program, [(buf, "3f 3f 2f", "in_position", "in_normal", "in_uv")])
+        self._table_texture = self._texture(table.image(), mipmaps=False)
+        self._table_texture.filter = (moderngl.NEAREST, moderngl.NEAREST)  # grain is noise: aliasing it is noise
+
+    def set_garment(self, mesh: GarmentMesh, texture: Image.Image | None) -> None:
+        """Upload a garment's topology, UVs and texture atlas (``None``: plain light grey)."""
+        self._mesh = mesh
+        self._corner_vertex, corner_uv, corner_faces = corner_table(mesh)
+        self._normals = NormalGather(mesh.faces, len(mesh.vertices), self._corner_vertex)
+        n = len(self._corner_vertex)
+        self._garment_positions = self.ctx.buffer(reserve=n * 12, dynamic=True)
+        self._garment_normals = self.ctx.buffer(reserve=n * 12, dynamic=True)
+        uv = self.ctx.buffer(mesh.uv[corner_uv].astype(np.float32).tobytes())
+        index = self.ctx.buffer(corner_faces.tobytes())
+        self._garment_vao = self.ctx.vertex_array(
+            self._program,
+            [(self._garment_positions, "3f", "in_position"), (self._garment_normals, "3f", "in_normal"),
+             (uv, "2f", "in_uv")],
+            index_buffer=index, index_element_size=4,
+        )  # fmt: skip
+        self._garment_texture = self._texture(texture if texture is not None else Image.new("RGB", (4, 4), "#ccc"))
+
+    # -- per frame -----------------------------------------------------------------------------------------
+    def render(
+        self,
+        vertices_m: np.ndarray | None = None,
+        grippers: Sequence[GripperPose] = (),
+        camera: PinholeCamera | None = None,
+        depth: bool = True,
+        mask: bool = True,
+    ) -> RenderResult:
+        """One frame of the current garment at ``vertices_m`` (default: its rest shape)."""
+        if camera is not None:
+            if (camera.width_px, camera.height_px) != (self.camera.width_px, self.camera.height_px):
+                raise ValueError("render: a per-frame camera must keep the renderer's image size")
+            self.camera = camera
+        cam = self.camera
+        if cam is not self._view_proj_camera:  # a cached product: numpy's small matmuls wake BLAS threads
+            flipped = _FLIP_ROWS @ cam.gl_projection() @ cam.gl_view()
+            self._program["view_proj"].write(flipped.T.astype("f4").tobytes())
+            self._view_proj_camera = cam
+
+        self.fbo.use()
+        self.fbo.clear(0.0, 0.0, 0.0, 0.0, depth=1.0)
+        self.ctx.enable(moderngl.DEPTH_TEST)
+        if self.scene.cull_inside:
+            self.ctx.enable(moderngl.CULL_FACE)
+        if self._garment_vao is not None:
+            verts = self._mesh.vertices if vertices_m is None else np.asarray(vertices_m)
+            self._garment_positions.write(verts[self._corner_vertex].astype(np.float32).tobytes())
+            self._garment_normals.write(self._normals(verts).tobytes())
+            self._draw(self._garment_vao, self._garment_texture, _GARMENT_MASK, self.scene.inside_shade)
+        self.ctx.disable(moderngl.CULL_FACE)
+        if grippers:
+            geometry = gripper_geometry(grippers)
+            self._gripper_buffer.orphan(geometry.nbytes)
+            self._gripper_buffer.write(geometry.tobytes())
+            self._draw(self._gripper_vao, self._white, 0.0, 1.0, tint=self.scene.gripper_colour, count=len(geometry))
+        self._draw(self._table_vao, self._table_texture, mask_value=0.0, inside_shade=1.0)
+        self._bg_texture.use(0)
+        self._bg_program["image"].value = 0
+        self._bg_vao.render(moderngl.TRIANGLES)
+
+        h, w = cam.height_px, cam.width_px
+        rgb = np.frombuffer(self.fbo.read(components=3, attachment=0), np.uint8).reshape(h, w, 3)
+        mask_px = None
+        if mask:
+            mask_px = np.frombuffer(self.fbo.read(components=1, attachment=1), np.uint8).reshape(h, w) > 127
+        depth_m = None
+        if depth:
+            depth_m = cam.linear_depth(np.frombuffer(self._depth.read(), np.float32).reshape(h, w))
+        return RenderResult(rgb=rgb, depth_m=depth_m, mask=mask_px)
+
+    def _draw(self, vao, texture, mask_value: float, inside_shade: float, tint=(1.0, 1.0, 1.0), count=-1) -> None:
+        texture.use(0)
+        self._program["albedo"].value = 0
+        self._program["mask_value"].value = mask_value
+        self._program["inside_shade"].value = inside_shade
+        self._program["tint"].value = tuple(tint)
+        vao.render(moderngl.TRIANGLES, vertices=count)
+
+    def close(self) -> None:
+        self.ctx.release()
+
+    def __enter__(self) -> "Renderer":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
