@@ -68,10 +68,51 @@ MESHES_SCHEMA: pa.Schema = _manifest_schema(
     pa.field("problems", pa.string()),  # empty string when valid
 )
 
+TEXTURE_CANDIDATES_SCHEMA: pa.Schema = _manifest_schema(
+    pa.field("template_name", pa.string()),
+    pa.field("category", pa.string()),
+    pa.field("mesh_id", pa.string()),
+    pa.field("n_candidates", pa.int32()),
+    pa.field("prompts", pa.list_(pa.string())),  # one per candidate, in candidate order
+    pa.field("scores", pa.list_(pa.float64())),  # the judge's 0-100 per candidate: all kept, not only the winner
+    pa.field("chosen_index", pa.int32()),
+    pa.field("filtered", pa.bool_()),  # False: the judge did not score ("w/o filter"), the pick was random
+    pa.field("describers", pa.list_(pa.string())),  # provider actually used per candidate ("fallback:..." marks)
+    pa.field("painters", pa.list_(pa.string())),
+    pa.field("judge", pa.string()),
+)
+
+GARMENTS_SCHEMA: pa.Schema = _manifest_schema(
+    pa.field("template_name", pa.string()),
+    pa.field("category", pa.string()),
+    pa.field("mesh_id", pa.string()),
+    pa.field("candidates_id", pa.string()),
+    pa.field("chosen_index", pa.int32()),
+    pa.field("chosen_score", pa.float64()),
+    pa.field("scores", pa.list_(pa.float64())),
+    pa.field("prompt", pa.string()),
+    pa.field("description_json", pa.string()),
+    pa.field("describer", pa.string()),
+    pa.field("painter", pa.string()),
+    pa.field("judge", pa.string()),
+    pa.field("n_vertices", pa.int32()),
+)
+
+#: Items a stage could not make (e.g. a provider that kept failing). Not artifacts: ``path`` is empty and the
+#: failed item's would-be id is ``item_id``, so a re-run retries it.
+FAILURES_SCHEMA: pa.Schema = _manifest_schema(
+    pa.field("item_id", pa.string()),
+    pa.field("provider", pa.string()),
+    pa.field("error", pa.string()),
+)
+
 #: Registered manifests by name; adding a manifest is one line here.
 MANIFEST_SCHEMAS: Mapping[str, pa.Schema] = types.MappingProxyType(
     {
         "templates": TEMPLATES_SCHEMA,
         "meshes": MESHES_SCHEMA,
+        "texture_candidates": TEXTURE_CANDIDATES_SCHEMA,
+        "garments": GARMENTS_SCHEMA,
+        "failures": FAILURES_SCHEMA,
     }
 )

@@ -36,10 +36,12 @@ def obj_text(mesh: GarmentMesh) -> str:
     return buf.getvalue()
 
 
-def write_garment(mesh: GarmentMesh, folder: Path, metrics: dict | None = None) -> None:
-    """Write the three files of a garment into ``folder`` (which must exist)."""
+def write_garment(mesh: GarmentMesh, folder: Path, metrics: dict | None = None, obj: bool = True) -> None:
+    """Write the three files of a garment into ``folder`` (which must exist); ``obj=False`` skips the OBJ (for
+    artifacts that carry another mesh format)."""
     folder = Path(folder)
-    (folder / MESH_OBJ).write_text(obj_text(mesh))
+    if obj:
+        (folder / MESH_OBJ).write_text(obj_text(mesh))
     np.savez_compressed(folder / MESH_ARRAYS, **{k: getattr(mesh, k) for k in _ARRAYS})
     meta = {
         "format_version": FORMAT_VERSION,

@@ -206,6 +206,8 @@ class Renderer:
         self._white = self._texture(Image.new("RGB", (1, 1), "white"), mipmaps=False)
         self._init_static_scene()
         self._garment_vao = None
+        self._garment_resources: list = []
+        self._garment_texture = None
         self._view_proj_camera = None
         self._gripper_buffer = self.ctx.buffer(reserve=36 * 3 * 2 * 24 * 4, dynamic=True)
         self._gripper_vao = self.ctx.vertex_array(
@@ -237,7 +239,9 @@ class Renderer:
         self._table_texture.filter = (moderngl.NEAREST, moderngl.NEAREST)  # grain is noise: aliasing it is noise
 
     def set_garment(self, mesh: GarmentMesh, texture: Image.Image | None) -> None:
-        """Upload a garment's topology, UVs and texture atlas (``None``: plain light grey)."""
+        """Upload a garment's topology, UVs and texture atlas (``None``: plain light grey), replacing the last."""
+        for resource in self._garment_resources:
+            resource.release()
         self._mesh = mesh
         self._corner_vertex, corner_uv, corner_faces = corner_table(mesh)
         self._normals = NormalGather(mesh.faces, len(mesh.vertices), self._corner_vertex)
@@ -252,6 +256,13 @@ class Renderer:
              (uv, "2f", "in_uv")],
             index_buffer=index, index_element_size=4,
         )  # fmt: skip
+        self._garment_resources = [self._garment_vao, self._garment_positions, self._garment_normals, uv, index]
+        self.set_texture(texture)
+
+    def set_texture(self, texture: Image.Image | None) -> None:
+        """Swap the current garment's texture atlas (``None``: plain light grey)."""
+        if self._garment_texture is not None:
+            self._garment_texture.release()
         self._garment_texture = self._texture(texture if texture is not None else Image.new("RGB", (4, 4), "#ccc"))
 
     # -- per frame -----------------------------------------------------------------------------------------
