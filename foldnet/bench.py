@@ -108,3 +108,81 @@ def bench_sim(vertex_targets: tuple[int, ...] = (2000, 4000, 8000), self_collisi
             "machine": {"cpu_count": os.cpu_count(), "backend": config.backend},
         })  # fmt: skip
     return results
+
+
+def _machine() -> dict:
+    return {"cpu_count": os.cpu_count(), "processor": platform.processor() or platform.machine()}
+
+
+def bench_render(frames: int = 300, target_vertices: int = 4000) -> dict:
+    """Frames per second of a textured ~4K-vertex hoodie on the table with two grippers, RGB + depth + mask read
+    back every frame (and RGB only), at 480x360 and 224x224; vertices move every frame like a simulation's."""
+    from PIL import Image
+
+    from stages.rendering import GripperPose, Renderer, Scene, head_camera
+    from stages.texturing.describe import GrammarDescriber
+    from stages.texturing.paint import ProceduralPainter
+
+    template = load_template(DEFAULT_TEMPLATES_DIR / "hoodie.yaml")
+    reference = len(synthesize_mesh(template, 0).vertices)
+    mesh = synthesize_mesh(template, 0, MeshConfig(edge_length_m=MeshConfig.edge_length_m * np.sqrt(reference / target_vertices)))
+    texture: Image.Image = ProceduralPainter().paint(GrammarDescriber().describe("hoodie", 0), 0, 512)
+    grippers = [GripperPose((0.3, 0.1, 0.12)), GripperPose((-0.3, 0.1, 0.12), closed=True)]
+    rng = np.random.default_rng(0)
+    poses = [mesh.vertices + rng.normal(0, 0.002, mesh.vertices.shape) for _ in range(8)]
+    result = {"benchmark": "render", "vertices": len(mesh.vertices), "triangles": len(mesh.faces), "frames": frames}
+    for width, height in ((480, 360), (224, 224)):
+        for cull in (False, True):
+            with Renderer(head_camera(width, height), Scene(cull_inside=cull)) as renderer:
+                renderer.set_garment(mesh, texture)
+                for outputs, kwargs in (("", {}), ("_rgb_only", {"depth": False, "mask": False})):
+                    renderer.render(poses[0], grippers, **kwargs)
+                    start = time.perf_counter()
+                    for i in range(frames):
+                        renderer.render(poses[i % len(poses)], grippers, **kwargs)
+                    fps = frames / (time.perf_counter() - start)
+                    result[f"fps_{width}x{height}{'_culled' if cull else ''}{outputs}"] = fps
+    result |= {
+        "note": "fps_WxH: two-sided garment, RGB + depth + mask read back; _culled: Scene(cull_inside=True)",
+        "target_fps_480x360": 300, "target_fps_224x224": 500, "machine": _machine(),
+        "gl_renderer": _gl_renderer(),
+    }  # fmt: skip
+    return result
+
+
+def _gl_renderer() -> str:
+    import moderngl
+
+    ctx = moderngl.create_context(standalone=True, backend="egl")
+    try:
+        return ctx.info["GL_RENDERER"]
+    finally:
+        ctx.release()
+
+
+def bench_garments(per_template: int = 6, candidates: int = 3) -> dict:
+    """Textured garments per second on the offline providers, K candidates each, everything included: describe,
+    paint, render, judge, choose, write the candidate and garment artifacts (meshes are made beforehand)."""
+    from stages.garments.generate import MeshSetRequest, generate_meshes
+    from stages.texturing.combine import Providers, TexturingConfig
+    from stages.texturing.generate import TexturingRequest, make_garments, make_texture_candidates
+    from storage import ArtifactStore
+
+    with tempfile.TemporaryDirectory() as tmp:
+        store = ArtifactStore(tmp)
+        sets = [
+            generate_meshes(store, MeshSetRequest(path, count=per_template, previews=False)).mesh_rows
+            for path in sorted(DEFAULT_TEMPLATES_DIR.glob("*.yaml"))
+        ]
+        config = TexturingConfig(candidates=candidates)
+        start = time.perf_counter()
+        made = 0
+        for rows in sets:
+            cands = make_texture_candidates(store, TexturingRequest(rows, config), Providers())
+            made += len(make_garments(store, cands.rows, rows).rows)
+        elapsed = time.perf_counter() - start
+    return {
+        "benchmark": "garments", "garments_per_second": made / elapsed, "seconds_per_garment": elapsed / made,
+        "garments": made, "candidates": candidates, "atlas_px": config.atlas_px,
+        "providers": Providers().names(), "target_garments_per_second": 2, "machine": _machine(),
+    }  # fmt: skip

@@ -35,9 +35,12 @@ def cmd_demo(args: argparse.Namespace) -> int:
     from storage import resolve_data_root
 
     def show(key: str, p: dict) -> None:
-        print(f"  {key:14s} {p['valid']:4d}/{p['meshes']:<4d} valid   preview: {p['preview_grid']}", flush=True)
+        failed = f", {p['failed']} failed" if p["failed"] else ""
+        print(f"  {key:14s} {p['valid']:4d}/{p['meshes']:<4d} valid meshes, {p['garments']:4d} textured garments"
+              f"{failed}   preview: {p['garments_grid']}", flush=True)  # fmt: skip
 
-    print(f"FoldNet demo: templates -> meshes, {args.count} garments per template\n", flush=True)
+    print(f"FoldNet demo: templates -> meshes -> texture candidates -> garments, {args.count} per template\n",
+          flush=True)  # fmt: skip
     report = run_demo(
         resolve_data_root(args.data),
         count=args.count,
@@ -50,9 +53,9 @@ def cmd_demo(args: argparse.Namespace) -> int:
     places["dagster home"] = report.dagster_home
     print()
     for label, path in places.items():
-        print(f"  {label + ':':20s} {path}")
+        print(f"  {label + ':':30s} {path}")
     print(f"\nBrowse it: foldnet ui --data {report.data_root}")
-    bad = sum(p["meshes"] - p["valid"] for p in report.partitions.values())
+    bad = sum(p["meshes"] - p["valid"] + p["failed"] for p in report.partitions.values())
     return 1 if bad else 0
 
 
@@ -105,6 +108,57 @@ def cmd_meshes(args: argparse.Namespace) -> int:
     return 1 if invalid else 0
 
 
+def _providers(args: argparse.Namespace):
+    from stages.texturing.combine import Providers
+    from stages.texturing.providers import make_describer, make_judge, make_painter
+
+    def options(flag: str, text: str) -> dict:
+        try:
+            return json.loads(text)
+        except json.JSONDecodeError as error:
+            raise SystemExit(f"foldnet: --{flag}: not JSON ({error})") from None
+
+    try:
+        made = (
+            make_describer(args.describer, **options("describer-options", args.describer_options)),
+            make_painter(args.painter, **options("painter-options", args.painter_options)),
+            make_judge(args.judge, **options("judge-options", args.judge_options)),
+        )
+    except ValueError as error:
+        raise SystemExit(f"foldnet: {error}") from None
+    return Providers.with_offline_fallbacks(*made) if args.offline_fallbacks else Providers(*made)
+
+
+def cmd_garments(args: argparse.Namespace) -> int:
+    from stages.garments.generate import MeshSetRequest, generate_meshes
+    from stages.garments.template import TemplateError
+    from stages.texturing.combine import TexturingConfig
+    from stages.texturing.generate import TexturingRequest, make_garments, make_texture_candidates
+    from storage import ArtifactStore
+
+    providers = _providers(args)
+    store = ArtifactStore(args.out)
+    try:
+        meshes = generate_meshes(
+            store, MeshSetRequest(_template_path(args.template), count=args.count, seed=args.seed), progress=True
+        )
+    except TemplateError as exc:
+        raise SystemExit(f"foldnet: {exc}") from None
+    config = TexturingConfig(candidates=args.candidates)
+    cands = make_texture_candidates(store, TexturingRequest(meshes.mesh_rows, config, args.seed), providers, True)
+    made = make_garments(store, cands.rows, meshes.mesh_rows, progress=True)
+    previews = Path(store.root) / "previews"
+    previews.mkdir(exist_ok=True)
+    for name, png in (("candidates", cands.grid_png), ("garments", made.grid_png)):
+        if png:
+            (previews / f"{name}.png").write_bytes(png)
+    print(f"{len(made.rows)} textured garments of {args.template} in {store.root}/artifacts/garment "
+          f"({len(cands.failures)} failed); previews in {previews}")  # fmt: skip
+    for failure in cands.failures[:5]:
+        print(f"  failed: {failure['error']}", file=sys.stderr)
+    return 1 if cands.failures else 0
+
+
 def cmd_sim(args: argparse.Namespace) -> int:
     from stages.garments.generate import garment_seed
     from stages.garments.io import load_garment
@@ -141,9 +195,15 @@ def cmd_lineage(args: argparse.Namespace) -> int:
 
 
 def cmd_bench(args: argparse.Namespace) -> int:
-    from foldnet.bench import bench_meshes, bench_sim
+    from foldnet import bench
 
-    result = bench_meshes(per_template=args.count) if args.target == "meshes" else bench_sim()
+    runs = {
+        "meshes": lambda: bench.bench_meshes(per_template=args.count),
+        "sim": bench.bench_sim,
+        "render": bench.bench_render,
+        "garments": bench.bench_garments,
+    }
+    result = runs[args.target]()
     print(json.dumps(result, indent=None if args.json else 2))
     return 0
 
@@ -172,6 +232,20 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--edge-length", type=float, help="mesh edge length in metres (default 0.023)")
     p.set_defaults(func=cmd_meshes)
 
+    p = sub.add_parser("garments", help="meshes -> K texture candidates -> judged, textured garments, no Dagster")
+    p.add_argument("--template", required=True, help="template name (e.g. tshirt_short) or a .yaml path")
+    p.add_argument("--count", type=int, default=10)
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--out", required=True, help="an artifact store folder: artifacts/, manifests/, previews/")
+    p.add_argument("--candidates", type=int, default=3, help="K candidate textures per mesh (default 3)")
+    p.add_argument("--describer", default="grammar", help="grammar | openai")
+    p.add_argument("--painter", default="procedural", help="procedural | diffusers | openai")
+    p.add_argument("--judge", default="heuristic", help="heuristic | openai | none (no filter: random pick)")
+    for role in ("describer", "painter", "judge"):
+        p.add_argument(f"--{role}-options", default="{}", help=f"JSON options of the {role} (endpoint, paths...)")
+    p.add_argument("--offline-fallbacks", action="store_true", help="failing providers hand over to the offline ones")
+    p.set_defaults(func=cmd_garments)
+
     p = sub.add_parser("sim", help="drop, drag or half-fold a garment in the cloth simulator; write the frames")
     source = p.add_mutually_exclusive_group(required=True)
     source.add_argument("--garment", help="a garment folder (from `foldnet meshes` or the store)")
@@ -189,7 +263,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=cmd_lineage)
 
     p = sub.add_parser("bench", help="benchmarks, printed as JSON")
-    p.add_argument("target", choices=["meshes", "sim"])
+    p.add_argument("target", choices=["meshes", "sim", "render", "garments"])
     p.add_argument("--json", action="store_true", help="one JSON object on one line")
     p.add_argument("--count", type=int, default=40, help="garments per template (meshes)")
     p.set_defaults(func=cmd_bench)

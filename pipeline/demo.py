@@ -13,6 +13,7 @@ from storage import ArtifactStore
 from .definitions import build_definitions
 from .defs.garments import garment_meshes, garment_templates
 from .defs.templates_sync import sync_templates
+from .defs.texturing import garments, texture_candidates
 from .instance import local_instance
 
 
@@ -21,7 +22,7 @@ class DemoReport:
     data_root: str
     dagster_home: str
     manifests: dict[str, str]
-    partitions: dict[str, dict]  # template -> {meshes, valid, preview_grid}
+    partitions: dict[str, dict]  # template -> {meshes, valid, garments, failed, preview grids}
 
 
 def run_demo(
@@ -32,7 +33,8 @@ def run_demo(
     templates_dir: str | None = None,
     on_partition: Callable[[str, dict], None] | None = None,
 ) -> DemoReport:
-    """One run per template partition, like a backfill from the UI; ``on_partition`` reports progress."""
+    """One run per template partition through meshes, texture candidates and garments, like a backfill from the
+    UI; ``on_partition`` reports progress."""
     instance = local_instance(data_root)
     defs = build_definitions(data_root, templates_dir)
     resources = defs.resources
@@ -42,8 +44,8 @@ def run_demo(
     partitions = {}
     for key in files:
         result = dg.materialize(
-            [garment_templates, garment_meshes],
-            selection=[garment_meshes],
+            [garment_templates, garment_meshes, texture_candidates, garments],
+            selection=[garment_meshes, texture_candidates, garments],
             partition_key=key,
             instance=instance,
             resources=resources,
@@ -53,15 +55,25 @@ def run_demo(
             },
             tags={"foldnet/source": "demo"},
         )
-        materialization = result.asset_materializations_for_node("garment_meshes")[0]
-        meta = materialization.metadata
+        meta = {
+            node: result.asset_materializations_for_node(node)[0].metadata
+            for node in ("garment_meshes", "texture_candidates", "garments")
+        }
         partitions[key] = {
-            "meshes": meta["dagster/row_count"].value,
-            "valid": meta["valid"].value,
-            "preview_grid": meta["preview_grid"].value if "preview_grid" in meta else None,
+            "meshes": meta["garment_meshes"]["dagster/row_count"].value,
+            "valid": meta["garment_meshes"]["valid"].value,
+            "garments": meta["garments"]["dagster/row_count"].value,
+            "failed": meta["texture_candidates"]["failed"].value,
+            "mesh_grid": _grid(meta["garment_meshes"]),
+            "candidates_grid": _grid(meta["texture_candidates"]),
+            "garments_grid": _grid(meta["garments"]),
         }
         if on_partition is not None:
             on_partition(key, partitions[key])
     store = ArtifactStore(data_root)
     manifests = {name: f"{store.root}/manifests/{name}" for name in store.manifest_names()}
     return DemoReport(store.root, str(Path(instance.root_directory)), manifests, partitions)
+
+
+def _grid(metadata) -> str | None:
+    return metadata["preview_grid"].value if "preview_grid" in metadata else None

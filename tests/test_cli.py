@@ -49,11 +49,16 @@ def test_demo_end_to_end_then_lineage(tmp_path):
     store = ArtifactStore(data)
     meshes = store.manifest("meshes").read().to_pylist()
     assert len(meshes) == 10 and all(r["valid"] and r["run_id"] for r in meshes)
+    garments = store.manifest("garments").read().to_pylist()
+    assert len(garments) == 10 and {g["mesh_id"] for g in garments} == {m["id"] for m in meshes}
+    assert all((data / "previews" / asset / "vest.png").exists() for asset in ("texture_candidates", "garments"))
     out = subprocess.run(
-        [sys.executable, "-m", "foldnet.cli", "lineage", meshes[0]["id"], "--data", str(data)],
+        [sys.executable, "-m", "foldnet.cli", "lineage", garments[0]["id"], "--data", str(data)],
         cwd=REPO, env=env, capture_output=True, text=True, timeout=120,
     )  # fmt: skip
-    assert out.returncode == 0 and meshes[0]["parent_ids"][0] in out.stdout
+    assert out.returncode == 0
+    assert all(ancestor in out.stdout for ancestor in (garments[0]["candidates_id"], garments[0]["mesh_id"]))
+    assert meshes[0]["parent_ids"][0] in out.stdout  # the template snapshot
 
     # the runs are in the persistent instance the UI will read
     from dagster import DagsterInstance
@@ -74,3 +79,18 @@ def test_sim_command_writes_frames_and_pictures(tmp_path):
     assert frames["positions"].shape[0] == 6 and np.isfinite(frames["positions"]).all()
     assert json.loads((out / "info.json").read_text())["motion"] == "drop"
     assert (out / "strip.png").read_bytes().startswith(b"\x89PNG")
+
+
+def test_garments_command_without_dagster(tmp_path, capsys):
+    out = tmp_path / "store"
+    argv = ["garments", "--template", "tshirt_short", "--count", "2", "--candidates", "2", "--out", str(out)]
+    assert main(argv) == 0
+    store = ArtifactStore(out)
+    rows = store.manifest("garments").read().to_pylist()
+    assert len(rows) == 2 and all(len(r["scores"]) == 2 for r in rows)
+    assert (out / "previews" / "garments.png").exists() and (out / "previews" / "candidates.png").exists()
+    assert "2 textured garments of tshirt_short" in capsys.readouterr().out
+    with pytest.raises(SystemExit, match="unknown judge 'gpt'"):
+        main(argv + ["--judge", "gpt"])
+    with pytest.raises(SystemExit, match="--painter-options: not JSON"):
+        main(argv + ["--painter-options", "{"])

@@ -1,17 +1,15 @@
 """Garment assets: the template files (external) and the meshes made from them."""
 # No `from __future__ import annotations`: Dagster reads the config and resource annotations at runtime.
 
-import base64
-import io
 import sys
 
 import dagster as dg
-from PIL import Image
 
 from stages.garments.generate import MeshSetRequest, generate_meshes
 from stages.garments.mesh import MESH_CODE_VERSION, MeshConfig
 from stages.garments.verify import verify_mesh_rows
 
+from .outputs import save_preview, versioned_output
 from .partitions import template_partitions
 from .resources import StoreResource, TemplatesResource
 from .templates_sync import TEMPLATES_KEY
@@ -49,14 +47,6 @@ class MeshesConfig(dg.Config):
     previews: bool = True
 
 
-def _thumbnail_markdown(png: bytes, width_px: int = 720) -> str:
-    image = Image.open(io.BytesIO(png)).convert("RGB")
-    image.thumbnail((width_px, width_px * 4))
-    buf = io.BytesIO()
-    image.save(buf, format="JPEG", quality=80)
-    return f"![preview grid](data:image/jpeg;base64,{base64.b64encode(buf.getvalue()).decode()})"
-
-
 @dg.asset(
     partitions_def=template_partitions,
     deps=[garment_templates],
@@ -68,8 +58,10 @@ def _thumbnail_markdown(png: bytes, width_px: int = 720) -> str:
 )
 def garment_meshes(
     context: dg.AssetExecutionContext, config: MeshesConfig, store: StoreResource, templates: TemplatesResource
-) -> dg.MaterializeResult:
-    """Two-layer garment meshes sampled from one template: OBJ + arrays + annotations per garment."""
+):
+    """Two-layer garment meshes sampled from one template: OBJ + arrays + annotations per garment.
+
+    Its value (kept by Dagster's IO manager) is the list of mesh ids, which downstream assets read."""
     artifact_store = store.store()
     request = MeshSetRequest(
         template_path=templates.path(context.partition_key),
@@ -94,12 +86,7 @@ def garment_meshes(
         "first_mesh": dg.MetadataValue.path(rows[0]["path"]),
     }
     if result.grid_png is not None:
-        grid_path = f"{artifact_store.root}/previews/garment_meshes/{context.partition_key}.png"
-        artifact_store.fs.makedirs(grid_path.rsplit("/", 1)[0], exist_ok=True)
-        with artifact_store.fs.open(grid_path, "wb") as f:
-            f.write(result.grid_png)
-        metadata["preview_grid"] = dg.MetadataValue.path(grid_path)
-        metadata["preview"] = dg.MetadataValue.md(_thumbnail_markdown(result.grid_png))
+        metadata |= save_preview(artifact_store, "garment_meshes", context.partition_key, result.grid_png)
     check = dg.AssetCheckResult(
         check_name=MESHES_VALID_CHECK,
         passed=not problems,
@@ -109,4 +96,5 @@ def garment_meshes(
             "problems": dg.MetadataValue.json(dict(list(problems.items())[:20])),
         },
     )
-    return dg.MaterializeResult(data_version=dg.DataVersion(result.digest()), metadata=metadata, check_results=[check])
+    yield versioned_output([r["id"] for r in rows], result.digest(), metadata)
+    yield check

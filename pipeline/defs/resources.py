@@ -41,9 +41,14 @@ class TemplatesResource(dg.ConfigurableResource):
 
 
 def default_resources(data_root: str | None = None, templates_dir: str | None = None) -> dict:
-    """Resources from flags, else the environment (``$FOLDNET_DATA``, ``$FOLDNET_TEMPLATES``), else defaults."""
+    """Resources from flags, else the environment (``$FOLDNET_DATA``, ``$FOLDNET_TEMPLATES``), else defaults.
+
+    Asset values (lists of artifact ids) go through Dagster's default IO manager, into the instance's storage."""
+    from .texturing import TexturingProvidersResource  # its module imports the asset modules, which import this
+
     templates = templates_dir or os.environ.get(TEMPLATES_ENV) or str(DEFAULT_TEMPLATES_DIR)
     return {
         "store": StoreResource(root=resolve_data_root(data_root)),
         "templates": TemplatesResource(directory=str(Path(templates).resolve())),
+        "texturing": TexturingProvidersResource(),
     }
