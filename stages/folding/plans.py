@@ -1,0 +1,298 @@
+"""Keypoint-based folding strategies: each a sequence of moves, each move planned from current keypoints.
+
+A move is a pick-and-place for one or both grippers: grasp at keypoints, carry, lay down at targets built
+from keypoints (another keypoint, a point reflected across a fold line, or the keypoint's place in the
+canonical flat layout for the aligning drag). :func:`plan_move` turns a move into gripper waypoints, one per
+control step, so the emitted actions are small, smooth steps (what a learned policy imitates).
+
+Sizes scale with the garment: lift heights follow the carry distance, drag heights and grasp depths follow
+the cloth. Names are the simulator's current keypoint names, so a flipped garment (left/right swapped) is
+folded the same way as a front-up one.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Literal, Mapping
+
+import numpy as np
+
+from stages.garments.keypoints import mirror_name
+from stages.garments.mesh import GarmentMesh
+from stages.simulation.action import GRIPPERS
+from stages.simulation.grippers import HOME_M
+
+Gripper = Literal["left", "right"]
+PARK_M = np.array(HOME_M)
+
+
+@dataclass(frozen=True)
+class At:
+    """Lay the grasped point on the current position of ``keypoint``."""
+
+    keypoint: str
+
+
+@dataclass(frozen=True)
+class Reflect:
+    """Lay the grasped point on its mirror image across the fold line through keypoints ``a`` and ``b``;
+    ``max_past_m`` caps how far past the line it may land (long sleeves stay on the body)."""
+
+    a: str
+    b: str
+    max_past_m: float | None = None
+
+
+@dataclass(frozen=True)
+class Canonical:
+    """Drag the grasped keypoint to where it lies in the flat, centred, unrotated layout."""
+
+
+Target = At | Reflect | Canonical
+
+
+@dataclass(frozen=True)
+class Move:
+    name: str
+    picks: tuple[str, ...]  # keypoints to grasp: one per gripper used (two: bimanual)
+    targets: tuple[Target, ...]  # where each pick is laid down
+    drag: bool = False  # a drag across the table (low lift, rigid motion of the picked pair) instead of a fold
+
+
+def _align(a: str, b: str) -> Move:
+    return Move(f"align {a} + {b}", (a, b), (Canonical(), Canonical()), drag=True)
+
+
+_BOTTOM_UP = Move("fold bottom up", ("waist_left", "waist_right"), (At("shoulder_left"), At("shoulder_right")))
+_LEFT_TO_RIGHT = Move(
+    "fold left onto right", ("shoulder_left", "waist_left"), (At("shoulder_right"), At("waist_right"))
+)
+
+
+def _sleeves(max_past_m: float) -> Move:
+    return Move(
+        "fold sleeves in", ("sleeve_left_top", "sleeve_right_top"),
+        (Reflect("armpit_left", "waist_left", max_past_m), Reflect("armpit_right", "waist_right", max_past_m)),
+    )  # fmt: skip
+
+
+#: Strategies by name: the paper's t-shirt (sleeves in, bottom up) and T-Shirt-2 (bottom folded left to right),
+#: plus one per other category. Each starts by dragging the top, then the bottom corners to their places in the
+#: flat layout (rotating and straightening the garment). Long sleeves may land at most 8 cm past the side line.
+_ALIGN_TOP = (_align("shoulder_left", "shoulder_right"), _align("waist_left", "waist_right"))
+
+STRATEGIES: Mapping[str, tuple[Move, ...]] = {
+    "tshirt": (*_ALIGN_TOP, _sleeves(0.08), _BOTTOM_UP),
+    "tshirt_lr": (*_ALIGN_TOP, _sleeves(0.08), _LEFT_TO_RIGHT),
+    "hoodie": (*_ALIGN_TOP, _sleeves(0.08), _BOTTOM_UP),
+    "vest": (*_ALIGN_TOP, _BOTTOM_UP),
+    "trousers": (
+        _align("waist_left", "waist_right"),
+        _align("leg_left_outer", "leg_right_outer"),
+        Move("fold left leg onto right", ("waist_left", "leg_left_outer"), (At("waist_right"), At("leg_right_outer"))),
+        Move("fold legs up", ("leg_right_outer", "leg_right_inner"), (At("waist_right"), At("crotch"))),
+    ),
+}
+DEFAULT_STRATEGY = {"tshirt": "tshirt", "hoodie": "hoodie", "vest": "vest", "trousers": "trousers"}
+
+
+def strategy_for(category: str, strategy: str | None = None) -> tuple[str, tuple[Move, ...]]:
+    name = strategy or DEFAULT_STRATEGY[category]
+    if name not in STRATEGIES:
+        raise ValueError(f"unknown folding strategy {name!r}; known: {', '.join(STRATEGIES)}")
+    return name, STRATEGIES[name]
+
+
+@dataclass(frozen=True)
+class MotionConfig:
+    """Sizes of the scripted motions. Lengths in metres; lift heights scale with the carry distance."""
+
+    step_m: float = 0.02  # gripper travel per control step (the simulator caps speed at 0.025 m per 0.05 s)
+    approach_m: float = 0.05  # height above a grasp point from which the gripper descends
+    grasp_depth_m: float = 0.004  # tip height above the cloth surface when closing (the jaws reach below)
+    inset_m: float = 0.02  # grasp this far inside the garment from a border keypoint, so the jaws close on cloth
+    lift_ratio: float = 0.45  # fold lift height per metre of carry distance
+    min_lift_m: float = 0.05
+    max_lift_m: float = 0.25
+    drag_lift_m: float = 0.03  # how high the picked points are carried in an aligning drag
+    place_m: float = 0.012  # release height above the target's cloth surface
+    retreat_m: float = 0.06  # rise after releasing
+
+    def lift_for(self, distance_m: float) -> float:
+        return float(np.clip(self.lift_ratio * distance_m, self.min_lift_m, self.max_lift_m))
+
+
+@dataclass(frozen=True)
+class Waypoint:
+    """Where both grippers go this step and whether each is closed; ``phase`` names the part of the move."""
+
+    positions: Mapping[str, np.ndarray]
+    closed: Mapping[str, bool]
+    phase: Literal["approach", "close", "carry", "release", "retreat"]
+
+
+@dataclass(frozen=True)
+class PlannedMove:
+    move: Move
+    assignment: Mapping[str, str]  # gripper -> picked keypoint
+    pick_m: Mapping[str, np.ndarray]  # gripper -> grasp point
+    place_m: Mapping[str, np.ndarray]  # gripper -> release point
+    waypoints: list[Waypoint] = field(default_factory=list)
+
+    @property
+    def close_index(self) -> int:
+        return next(i for i, w in enumerate(self.waypoints) if w.phase == "close")
+
+
+def canonical_layout(garment: GarmentMesh, flipped: bool) -> dict[str, np.ndarray]:
+    """Each current keypoint name's xy in the flat layout the simulator's perfect start uses (centred,
+    unrotated); for a flipped garment the layout is mirrored and the names swapped, as in the simulator."""
+    centre = garment.vertices[:, :2].mean(axis=0)
+    layout = {}
+    for name in garment.keypoints_xy:
+        source = mirror_name(name) if flipped else name
+        x, y = np.asarray(garment.keypoints_xy[source]) - centre
+        layout[name] = np.array([-x if flipped else x, y])
+    return layout
+
+
+def _line(steps_from: np.ndarray, to: np.ndarray, step_m: float) -> list[np.ndarray]:
+    """Points after ``steps_from`` up to and including ``to``, at most ``step_m`` apart."""
+    n = max(1, int(np.ceil(np.linalg.norm(to - steps_from) / step_m)))
+    return [steps_from + (to - steps_from) * (i / n) for i in range(1, n + 1)]
+
+
+def _reflect(point: np.ndarray, a: np.ndarray, b: np.ndarray, max_past_m: float | None) -> np.ndarray:
+    axis = (b - a)[:2] / max(np.linalg.norm((b - a)[:2]), 1e-9)
+    rel = point[:2] - a[:2]
+    along = rel @ axis * axis
+    across = rel - along
+    past = np.linalg.norm(across)
+    if max_past_m is not None and past > max_past_m:
+        across = across * (max_past_m / past)
+    out = point.copy()
+    out[:2] = a[:2] + along - across
+    return out
+
+
+def _rigid_2d(src: np.ndarray, dst: np.ndarray) -> tuple[float, np.ndarray]:
+    """Rotation angle and translation of the best 2D rigid motion taking the points ``src`` onto ``dst``."""
+    cs, cd = src.mean(axis=0), dst.mean(axis=0)
+    h = (src - cs).T @ (dst - cd)
+    angle = float(np.arctan2(h[0, 1] - h[1, 0], h[0, 0] + h[1, 1]))
+    return angle, cd - cs
+
+
+def _rotate(points: np.ndarray, angle: float, about: np.ndarray) -> np.ndarray:
+    c, s = np.cos(angle), np.sin(angle)
+    return (points - about) @ np.array([[c, s], [-s, c]]) + about
+
+
+def plan_move(
+    move: Move, keypoints: Mapping[str, np.ndarray], grippers_m: Mapping[str, np.ndarray],
+    layout: Mapping[str, np.ndarray], motion: MotionConfig = MotionConfig(), pick_offsets_m=None,
+) -> PlannedMove:  # fmt: skip
+    """Waypoints for ``move`` from the current keypoints and gripper positions. Picks go to grippers by side
+    (smaller x: left); an idle gripper parks. ``pick_offsets_m`` (gripper -> xyz) shifts grasp points: how the
+    noised mode makes grasps miss."""
+    picks = [np.asarray(keypoints[k], float) for k in move.picks]
+    if len(picks) == 2:
+        order = (0, 1) if picks[0][0] <= picks[1][0] else (1, 0)
+        assignment = {GRIPPERS[i]: move.picks[j] for i, j in enumerate(order)}
+    else:
+        assignment = {"left" if picks[0][0] <= 0 else "right": move.picks[0]}
+    target_of = dict(zip(move.picks, move.targets))
+    centre = np.mean([np.asarray(v, float) for v in keypoints.values()], axis=0)
+    pick, place = {}, {}
+    for g, name in assignment.items():
+        p = np.asarray(keypoints[name], float).copy()
+        inward = (centre - p) * (1, 1, 0)
+        inset = inward / max(np.linalg.norm(inward), 1e-9) * motion.inset_m
+        target = target_of[name]
+        if isinstance(target, At):
+            q = np.asarray(keypoints[target.keypoint], float).copy()
+        elif isinstance(target, Reflect):
+            q = _reflect(p, np.asarray(keypoints[target.a]), np.asarray(keypoints[target.b]), target.max_past_m)
+        else:
+            q = np.array([*layout[name], 0.0])
+        offset = np.zeros(3) if pick_offsets_m is None else np.asarray(pick_offsets_m.get(g, np.zeros(3)))
+        pick[g] = p + inset + offset * (1, 1, 0) + (0, 0, motion.grasp_depth_m)
+        place[g] = (q + inset) * (1, 1, 0) + (0, 0, max(q[2], 0.0) + motion.place_m)
+        pick[g][2] = max(pick[g][2], motion.grasp_depth_m)
+    active = list(assignment)
+    plan = PlannedMove(move, assignment, pick, place)
+    here = {g: np.asarray(grippers_m[g], float).copy() for g in GRIPPERS}
+    closed = {g: False for g in GRIPPERS}
+
+    def go(targets: Mapping[str, np.ndarray], phase: str, step_m: float = motion.step_m) -> None:
+        paths = {g: _line(here[g], targets[g], step_m) for g in targets}
+        n = max(len(p) for p in paths.values())
+        for i in range(n):
+            for g, path in paths.items():
+                here[g] = path[min(i, len(path) - 1)]
+            plan.waypoints.append(Waypoint({g: here[g].copy() for g in GRIPPERS}, dict(closed), phase))
+
+    up = np.array([0.0, 0.0, motion.approach_m])
+    idle = {g: PARK_M for g in GRIPPERS if g not in assignment}
+    go({**{g: pick[g] + up for g in active}, **idle}, "approach")
+    go({g: pick[g] for g in active}, "approach")
+    for g in active:
+        closed[g] = True
+    plan.waypoints.append(Waypoint({g: here[g].copy() for g in GRIPPERS}, dict(closed), "close"))
+    if move.drag:
+        _drag(plan, here, closed, active, pick, place, motion)
+    else:
+        _arc(plan, here, closed, active, pick, place, motion)
+    for g in active:
+        closed[g] = False
+    plan.waypoints.append(Waypoint({g: here[g].copy() for g in GRIPPERS}, dict(closed), "release"))
+    go({g: place[g] + (0, 0, motion.retreat_m) for g in active}, "retreat")
+    return plan
+
+
+def _by_arc_length(paths: dict[str, np.ndarray], step_m: float) -> list[dict[str, np.ndarray]]:
+    """Resample dense, simultaneous paths (gripper -> (N, 3)) so that no gripper moves more than ``step_m``
+    per step, all arriving together; the first dense point (the current position) is dropped."""
+    lengths = {g: np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(p, axis=0), axis=1))]) for g, p in paths.items()}
+    n = max(1, int(np.ceil(max(l[-1] for l in lengths.values()) / step_m)))
+    out = []
+    for i in range(1, n + 1):
+        point = {}
+        for g, p in paths.items():
+            s = lengths[g][-1] * i / n
+            point[g] = np.array([np.interp(s, lengths[g], p[:, axis]) for axis in range(3)])
+        out.append(point)
+    return out
+
+
+_DENSE = 400  # samples of a carry path before resampling by arc length
+
+
+def _arc(plan, here, closed, active, pick, place, motion: MotionConfig) -> None:
+    """Lift, carry and lay down along a half-sine arc whose height follows the longest carry."""
+    distance = max(np.linalg.norm((place[g] - pick[g])[:2]) for g in active)
+    height = motion.lift_for(distance)
+    u = np.linspace(0.0, 1.0, _DENSE)[:, None]
+    paths = {g: pick[g] + (place[g] - pick[g]) * u + np.outer(np.sin(np.pi * u), (0, 0, height)) for g in active}
+    for point in _by_arc_length(paths, motion.step_m):
+        here.update(point)
+        plan.waypoints.append(Waypoint({g: here[g].copy() for g in here}, dict(closed), "carry"))
+
+
+def _drag(plan, here, closed, active, pick, place, motion: MotionConfig) -> None:
+    """Carry the picked pair low over the table by an interpolated rigid motion (rotate and translate
+    together, so the garment turns instead of bunching), ending on the exact targets."""
+    src = np.array([pick[g][:2] for g in active])
+    dst = np.array([place[g][:2] for g in active])
+    angle, shift = _rigid_2d(src, dst) if len(active) == 2 else (0.0, dst[0] - src[0])
+    centre = src.mean(axis=0)
+    residual = dst - (_rotate(src, angle, centre) + shift)  # what a rigid motion cannot do (stretching flat)
+    paths = {g: np.zeros((_DENSE, 3)) for g in active}
+    for i, u in enumerate(np.linspace(0.0, 1.0, _DENSE)):
+        moved = _rotate(src, angle * u, centre) + shift * u + residual * u
+        for k, g in enumerate(active):
+            z = pick[g][2] + (place[g][2] - pick[g][2]) * u + motion.drag_lift_m * np.sin(np.pi * u)
+            paths[g][i] = (*moved[k], z)
+    for point in _by_arc_length(paths, motion.step_m):
+        here.update(point)
+        plan.waypoints.append(Waypoint({g: here[g].copy() for g in here}, dict(closed), "carry"))

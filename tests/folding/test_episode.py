@@ -1,0 +1,67 @@
+"""Episodes in the simulator: the perfect start folds by construction, injected misses are detected,
+recovered and labelled with the five stages."""
+
+import numpy as np
+import pytest
+
+from stages.folding.episode import (
+    BAD, CORRECT, RECOVERY, RESUMED, UNNOTICED, EpisodeConfig, fold_score, reference_fold, run_episode,
+)  # fmt: skip
+from stages.folding.expert import NoiseConfig
+from stages.garments import DEFAULT_TEMPLATES_DIR
+from stages.garments.mesh import MeshConfig, synthesize_mesh
+from stages.garments.template import load_template
+from stages.simulation.env import ClothEnv, ResetOptions
+
+COARSE = MeshConfig(edge_length_m=0.045)
+FLAT = ResetOptions(rotate=False, flip_probability=0.0, drop_height_m=(0.0, 0.0), max_tilt_deg=0.0, drags=(0, 0),
+                    settle_steps=4, randomize_material=False)  # fmt: skip
+
+
+@pytest.fixture(scope="module")
+def env():
+    return ClothEnv()
+
+
+@pytest.fixture(scope="module")
+def vest():
+    return synthesize_mesh(load_template(DEFAULT_TEMPLATES_DIR / "vest.yaml"), 2, COARSE)
+
+
+def test_the_perfect_start_is_a_success_by_construction(env, vest):
+    reference = reference_fold(env, vest, None, flipped=False)
+    episode = run_episode(env, vest, 0, EpisodeConfig(reset=FLAT))
+    distance, success = fold_score(episode, reference)
+    assert episode.completed and success and distance < 1e-6
+    assert set(episode.stages.tolist()) == {CORRECT} and (episode.weights == 1).all()
+    assert episode.states.shape == episode.actions.shape == (episode.length, 8)
+    np.testing.assert_array_equal(episode.actions[-episode.padded :], episode.actions[-1:].repeat(episode.padded, 0))
+    # the fold really changed the garment: the flat start is far from mesh_gt
+    assert fold_score(run_episode(env, vest, 0, EpisodeConfig(reset=FLAT, strategy="vest", max_steps=1)), reference)[0] > 0.05
+
+
+def test_injected_misses_are_detected_recovered_and_labelled(env, vest):
+    config = EpisodeConfig(mode="noised", reset=FLAT, noise=NoiseConfig(miss_probability=1.0, jitter_m=0.0))
+    episode = run_episode(env, vest, 3, config)
+    stages = episode.stages.tolist()
+    assert episode.failures >= 1 and episode.completed
+    assert {BAD, UNNOTICED, RECOVERY, RESUMED} <= set(stages)
+    np.testing.assert_array_equal(episode.weights == 0, episode.stages == BAD)
+    first_bad = stages.index(BAD)
+    assert set(stages[:first_bad]) <= {CORRECT}  # correct until the first bad move
+    # each failure: bad actions up to the failed close, then unnoticed steps, then the expert's recovery
+    runs = [s for i, s in enumerate(stages) if i == 0 or stages[i - 1] != s]
+    for i, s in enumerate(runs):
+        if s == BAD:
+            assert runs[i + 1 : i + 3] == [UNNOTICED, RECOVERY]
+    last_bad = max(i for i, s in enumerate(stages) if s == BAD)
+    closed_by_bad_close = episode.states[last_bad + 1, [3, 7]].max() == 1  # the bad run ends with a close
+    assert closed_by_bad_close
+    assert stages[-1] in (RESUMED, RECOVERY)
+
+
+def test_episode_config_is_validated():
+    with pytest.raises(ValueError, match="mode"):
+        EpisodeConfig(mode="dagger")
+    with pytest.raises(ValueError, match="miss_probability"):
+        NoiseConfig(miss_probability=2)

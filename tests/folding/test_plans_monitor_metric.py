@@ -1,0 +1,126 @@
+"""Folding parts without the simulator: plans from keypoints, the grasp monitor, the fold metric."""
+
+import numpy as np
+import pytest
+from scipy.spatial.transform import Rotation
+
+from stages.folding.metric import FoldMetricConfig, aligned_distance
+from stages.folding.monitor import GraspMonitor
+from stages.folding.plans import (
+    STRATEGIES, Canonical, MotionConfig, Move, _reflect, _rigid_2d, _rotate, canonical_layout, plan_move, strategy_for,
+)  # fmt: skip
+from stages.garments import DEFAULT_TEMPLATES_DIR
+from stages.garments.keypoints import DETECTOR_CHANNELS, Category
+from stages.garments.mesh import MeshConfig, synthesize_mesh
+from stages.garments.template import load_template
+from stages.simulation.env import GripperView, Observation
+
+MOTION = MotionConfig()
+
+
+@pytest.fixture(scope="module")
+def tshirt():
+    return synthesize_mesh(load_template(DEFAULT_TEMPLATES_DIR / "tshirt_short.yaml"), 1, MeshConfig(edge_length_m=0.05))
+
+
+def flat_keypoints(garment, flipped=False):
+    return {k: np.array([*xy, 0.002]) for k, xy in canonical_layout(garment, flipped).items()}
+
+
+def test_every_strategy_uses_only_its_categorys_keypoints():
+    for name, moves in STRATEGIES.items():
+        category = {"tshirt_lr": "tshirt"}.get(name, name)
+        names = set(DETECTOR_CHANNELS[Category(category)])
+        for move in moves:
+            used = set(move.picks) | {getattr(t, a) for t in move.targets for a in ("keypoint", "a", "b") if hasattr(t, a)}
+            assert used <= names, (name, move.name, used - names)
+    with pytest.raises(ValueError, match="unknown folding strategy 'origami'"):
+        strategy_for("tshirt", "origami")
+
+
+def test_geometry_helpers():
+    np.testing.assert_allclose(_reflect(np.array([-0.4, 0.1, 0.0]), np.array([-0.2, 0, 0]), np.array([-0.2, -1, 0]), None),
+                               [0.0, 0.1, 0.0], atol=1e-12)  # fmt: skip
+    capped = _reflect(np.array([-0.6, 0.1, 0.0]), np.array([-0.2, 0, 0]), np.array([-0.2, -1, 0]), 0.08)
+    np.testing.assert_allclose(capped, [-0.12, 0.1, 0.0], atol=1e-12)
+    src = np.array([[0.3, 0.1], [-0.2, 0.4]])
+    dst = _rotate(src, 2.5, np.zeros(2)) + (0.1, -0.2)
+    angle, shift = _rigid_2d(src, dst)
+    np.testing.assert_allclose(_rotate(src, angle, src.mean(axis=0)) + shift, dst, atol=1e-9)
+
+
+def test_flipped_layout_mirrors_and_swaps_names(tshirt):
+    front, back = canonical_layout(tshirt, False), canonical_layout(tshirt, True)
+    np.testing.assert_allclose(back["sleeve_left_top"], front["sleeve_right_top"] * (-1, 1), atol=1e-12)
+    assert front["sleeve_left_top"][0] < 0 and back["sleeve_left_top"][0] < 0
+
+
+def test_fold_plan_waypoints(tshirt):
+    kp = flat_keypoints(tshirt)
+    grippers = {"left": np.array([0.0, 0.0, 0.35]), "right": np.array([0.0, 0.0, 0.35])}
+    for move in STRATEGIES["tshirt"]:
+        plan = plan_move(move, kp, grippers, canonical_layout(tshirt, False), MOTION)
+        pts = np.array([[w.positions[g] for g in ("left", "right")] for w in plan.waypoints])
+        steps = np.linalg.norm(np.diff(pts, axis=0), axis=2)
+        assert steps.max() <= MOTION.step_m + 1e-9  # small, smooth actions
+        assert (pts[..., 2] >= 0).all()
+        phases = [w.phase for w in plan.waypoints]
+        assert phases.count("close") == 1 and phases.count("release") == 1 and phases[-1] == "retreat"
+        closed = plan.waypoints[plan.close_index].closed
+        assert all(closed[g] for g in plan.assignment)
+        for g in plan.assignment:  # the release happens at the place point
+            release = next(w for w in plan.waypoints if w.phase == "release")
+            np.testing.assert_allclose(release.positions[g], plan.place_m[g], atol=1e-9)
+    # picks go to grippers by side; the bottom fold's lift follows the carry distance
+    bottom = plan_move(STRATEGIES["tshirt"][-1], kp, grippers, canonical_layout(tshirt, False), MOTION)
+    assert bottom.assignment == {"left": "waist_left", "right": "waist_right"}
+    top = max(w.positions["left"][2] for w in bottom.waypoints if w.phase == "carry")
+    distance = np.linalg.norm((bottom.place_m["left"] - bottom.pick_m["left"])[:2])
+    assert top == pytest.approx(bottom.pick_m["left"][2] + MOTION.lift_for(distance), abs=0.01)
+
+
+def test_aligning_drag_ends_on_the_flat_layout(tshirt):
+    layout = canonical_layout(tshirt, False)
+    turned = {k: np.array([*_rotate(v[None], 2.0, np.zeros(2))[0] + (0.1, 0.05), 0.002]) for k, v in layout.items()}
+    grippers = {"left": np.array([0.0, 0.0, 0.35]), "right": np.array([0.0, 0.0, 0.35])}
+    move = Move("align", ("shoulder_left", "shoulder_right"), (Canonical(), Canonical()), drag=True)
+    plan = plan_move(move, turned, grippers, layout, MOTION)
+    for g, name in plan.assignment.items():  # each pick lands on its flat-layout place (grasped inset from it)
+        assert np.linalg.norm(plan.place_m[g][:2] - layout[name]) <= MOTION.inset_m + 1e-9
+    carry = [w for w in plan.waypoints if w.phase == "carry"]
+    assert max(w.positions["left"][2] for w in carry) <= max(plan.pick_m["left"][2], 0.01) + MOTION.drag_lift_m + 1e-9
+
+
+def _obs(tip, closed, keypoint):
+    view = GripperView("left", np.asarray(tip, float), closed, np.zeros(0, np.int64), closed)
+    other = GripperView("right", np.array([0, 0, 0.35]), False, np.zeros(0, np.int64), False)
+    return Observation(0.0, np.zeros((1, 3)), {"waist_left": np.asarray(keypoint, float)}, {"left": view, "right": other}, False)
+
+
+def test_monitor_judges_grasps_from_keypoints_and_gripper_state():
+    pick = np.array([0.1, 0.0, 0.006])
+    for tip, closed, keypoint, expected in [
+        ((0.1, 0.0, 0.05), True, (0.1, 0.0, 0.04), "good"),  # risen, the keypoint came along
+        ((0.1, 0.0, 0.05), True, (0.1, 0.0, 0.002), "failed"),  # risen, the keypoint stayed on the table
+        ((0.1, 0.0, 0.01), True, (0.1, 0.0, 0.002), None),  # not risen enough to judge yet
+        ((0.1, 0.0, 0.006), False, (0.1, 0.0, 0.002), "failed"),  # opened again
+    ]:
+        monitor = GraspMonitor()
+        monitor.arm({"left": "waist_left"}, {"left": pick})
+        good, failed = monitor.check(_obs(tip, closed, keypoint))
+        assert (good, failed) == {"good": (["left"], []), "failed": ([], ["left"]), None: ([], [])}[expected]
+        assert monitor.armed == (expected is None)
+
+
+def test_metric_is_invariant_to_rigid_motion_and_sensitive_to_a_wrong_fold(tshirt):
+    rng = np.random.default_rng(0)
+    v = tshirt.vertices
+    moved = Rotation.random(random_state=1).apply(v) + rng.normal(size=3)
+    assert aligned_distance(moved, v) < 1e-9
+    wrong = v.copy()
+    top = wrong[:, 1] > 0
+    wrong[top, 1] = -wrong[top, 1]  # the top half folded down instead of the bottom up
+    wrong[top, 2] += 0.01
+    assert aligned_distance(wrong, v) > 3 * FoldMetricConfig().threshold_m
+    with pytest.raises(ValueError, match="shape"):
+        aligned_distance(v[:-1], v)
