@@ -17,7 +17,7 @@ import numpy as np
 
 from stages.garments.mesh import GarmentMesh
 from stages.simulation.action import ACTION_DIM, GRIPPERS, make_action
-from stages.simulation.env import ClothEnv, Observation, ResetOptions
+from stages.simulation.env import ClothEnv, Observation, ResetOptions, SimConfig
 
 from .expert import FoldingExpert, NoiseConfig, miss_offsets, waypoint_action
 from .metric import FoldMetricConfig, aligned_distance
@@ -29,6 +29,9 @@ CORRECT, BAD, UNNOTICED, RECOVERY, RESUMED = 1, 2, 3, 4, 5
 STAGE_NAMES = {CORRECT: "correct", BAD: "bad_before_failed_close", UNNOTICED: "until_failure_observed",
                RECOVERY: "expert_recovery", RESUMED: "resumed"}  # fmt: skip
 STATE_DIM = 8  # [l_xyz, l_closed, r_xyz, r_closed], the action's layout
+#: The simulator settings demonstrations run with: 10 Hz control (40 substeps of 2.5 ms), so a fold takes about
+#: as many actions as the paper's (~120), with collision searches as frequent per simulated second as by default.
+DEMO_SIM = SimConfig(control_dt_s=0.1, substeps=40, collision_detections=8)
 
 
 @dataclass(frozen=True)
@@ -88,6 +91,12 @@ def run_episode(
 ) -> Episode:  # fmt: skip
     """Reset with ``seed``, fold, settle, pad. ``on_step`` sees every observation an action is chosen from
     (the renderer hooks in there), including the padding's."""
+    reach = env.config.grippers.max_speed_m_s * env.config.control_dt_s
+    if config.motion.step_m > reach + 1e-9:
+        raise ValueError(
+            f"MotionConfig.step_m {config.motion.step_m} m exceeds what the simulator's grippers move per step "
+            f"({reach:.3f} m); run the env with DEMO_SIM or plan smaller steps"
+        )
     rng = np.random.default_rng(np.random.SeedSequence([seed, 7]))
     obs = env.reset(garment, seed, config.reset)
     expert = FoldingExpert(garment, obs.flipped, config.strategy, config.motion)
@@ -112,7 +121,8 @@ def run_episode(
             if noised and not recovering:
                 active = tuple(sorted({"left", "right"} & set(_sides(expert, obs))))
                 offsets = miss_offsets(rng, config.noise, active)
-            expert.start_move(obs, offsets)
+            if expert.start_move(obs, offsets) is None:
+                break
             move_start = len(actions)
         plan = expert.plan
         waypoint = expert.next_waypoint()

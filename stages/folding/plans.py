@@ -57,10 +57,19 @@ class Move:
     picks: tuple[str, ...]  # keypoints to grasp: one per gripper used (two: bimanual)
     targets: tuple[Target, ...]  # where each pick is laid down
     drag: bool = False  # a drag across the table (low lift, rigid motion of the picked pair) instead of a fold
+    skip_within_m: float | None = None  # skipped when every pick is already this close to its target
+
+
+def needed(move: Move, keypoints: Mapping[str, np.ndarray], layout: Mapping[str, np.ndarray]) -> bool:
+    """False for an aligning drag whose keypoints already lie within ``skip_within_m`` of their places."""
+    if move.skip_within_m is None:
+        return True
+    gaps = [np.linalg.norm(np.asarray(keypoints[k])[:2] - layout[k]) for k in move.picks]
+    return max(gaps) > move.skip_within_m
 
 
 def _align(a: str, b: str) -> Move:
-    return Move(f"align {a} + {b}", (a, b), (Canonical(), Canonical()), drag=True)
+    return Move(f"align {a} + {b}", (a, b), (Canonical(), Canonical()), drag=True, skip_within_m=0.04)
 
 
 _BOTTOM_UP = Move("fold bottom up", ("waist_left", "waist_right"), (At("shoulder_left"), At("shoulder_right")))
@@ -107,7 +116,7 @@ def strategy_for(category: str, strategy: str | None = None) -> tuple[str, tuple
 class MotionConfig:
     """Sizes of the scripted motions. Lengths in metres; lift heights scale with the carry distance."""
 
-    step_m: float = 0.02  # gripper travel per control step (the simulator caps speed at 0.025 m per 0.05 s)
+    step_m: float = 0.05  # gripper travel per control step: DEMO_SIM's speed cap, 0.5 m/s x 0.1 s
     approach_m: float = 0.05  # height above a grasp point from which the gripper descends
     grasp_depth_m: float = 0.004  # tip height above the cloth surface when closing (the jaws reach below)
     inset_m: float = 0.02  # grasp this far inside the garment from a border keypoint, so the jaws close on cloth
@@ -162,11 +171,17 @@ def _line(steps_from: np.ndarray, to: np.ndarray, step_m: float) -> list[np.ndar
     return [steps_from + (to - steps_from) * (i / n) for i in range(1, n + 1)]
 
 
-def _reflect(point: np.ndarray, a: np.ndarray, b: np.ndarray, max_past_m: float | None) -> np.ndarray:
+def _reflect(
+    point: np.ndarray, a: np.ndarray, b: np.ndarray, max_past_m: float | None, inside: np.ndarray | None = None
+) -> np.ndarray:
+    """``point`` mirrored across the line through ``a`` and ``b``; a point already on the side of ``inside``
+    (the garment's middle: folded before, or crumpled inwards) stays where it is."""
     axis = (b - a)[:2] / max(np.linalg.norm((b - a)[:2]), 1e-9)
     rel = point[:2] - a[:2]
     along = rel @ axis * axis
     across = rel - along
+    if inside is not None and np.dot(across, (inside - a)[:2] - ((inside - a)[:2] @ axis) * axis) > 0:
+        return point.copy()
     past = np.linalg.norm(across)
     if max_past_m is not None and past > max_past_m:
         across = across * (max_past_m / past)
@@ -212,7 +227,8 @@ def plan_move(
         if isinstance(target, At):
             q = np.asarray(keypoints[target.keypoint], float).copy()
         elif isinstance(target, Reflect):
-            q = _reflect(p, np.asarray(keypoints[target.a]), np.asarray(keypoints[target.b]), target.max_past_m)
+            a, b = np.asarray(keypoints[target.a]), np.asarray(keypoints[target.b])
+            q = _reflect(p, a, b, target.max_past_m, centre)
         else:
             q = np.array([*layout[name], 0.0])
         offset = np.zeros(3) if pick_offsets_m is None else np.asarray(pick_offsets_m.get(g, np.zeros(3)))

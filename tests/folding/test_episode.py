@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from stages.folding.episode import (
-    BAD, CORRECT, RECOVERY, RESUMED, UNNOTICED, EpisodeConfig, fold_score, reference_fold, run_episode,
+    BAD, CORRECT, DEMO_SIM, RECOVERY, RESUMED, UNNOTICED, EpisodeConfig, fold_score, reference_fold, run_episode,
 )  # fmt: skip
 from stages.folding.expert import NoiseConfig
 from stages.garments import DEFAULT_TEMPLATES_DIR
@@ -20,7 +20,7 @@ FLAT = ResetOptions(rotate=False, flip_probability=0.0, drop_height_m=(0.0, 0.0)
 
 @pytest.fixture(scope="module")
 def env():
-    return ClothEnv()
+    return ClothEnv(DEMO_SIM)
 
 
 @pytest.fixture(scope="module")
@@ -58,6 +58,11 @@ def test_injected_misses_are_detected_recovered_and_labelled(env, vest):
     closed_by_bad_close = episode.states[last_bad + 1, [3, 7]].max() == 1  # the bad run ends with a close
     assert closed_by_bad_close
     assert stages[-1] in (RESUMED, RECOVERY)
+
+
+def test_plans_must_fit_the_simulators_step(vest):
+    with pytest.raises(ValueError, match="DEMO_SIM"):
+        run_episode(ClothEnv(), vest, 0, EpisodeConfig(reset=FLAT))  # default env: 0.05 s steps
 
 
 def test_episode_config_is_validated():
