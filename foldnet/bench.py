@@ -186,3 +186,40 @@ def bench_garments(per_template: int = 6, candidates: int = 3) -> dict:
         "garments": made, "candidates": candidates, "atlas_px": config.atlas_px,
         "providers": Providers().names(), "target_garments_per_second": 2, "machine": _machine(),
     }  # fmt: skip
+
+
+def bench_demos(episodes: int = 4, workers: int = 2, width_px: int = 224, height_px: int = 224) -> dict:
+    """Rendered demonstrations on this machine: ``episodes`` perfect-mode t-shirt episodes over two garments with
+    ``workers`` spawned processes, everything included (simulation, mesh_gt, IK, rendering, encoding, writing)."""
+    from stages.datasets import validate_dataset
+    from stages.folding.demos import DemoConfig, DemoRequest, generate_demonstrations
+    from storage import ArtifactStore
+
+    from .cli import textured_garments
+
+    with tempfile.TemporaryDirectory() as tmp:
+        store = ArtifactStore(Path(tmp) / "store")
+        garments = textured_garments(store, DEFAULT_TEMPLATES_DIR / "tshirt_short.yaml", 2, 0, progress=False)
+        request = DemoRequest(garments, episodes, DemoConfig(width_px=width_px, height_px=height_px), 0, workers)
+        summary = generate_demonstrations(Path(tmp) / "dataset", request, store)
+        valid = not validate_dataset(Path(tmp) / "dataset")
+    per_demo = summary.seconds / max(summary.attempted, 1)
+    return {
+        "benchmark": "demos", "demos_per_day": 86400 / per_demo, "seconds_per_demo": per_demo,
+        "attempted": summary.attempted, "kept": summary.kept, "mean_length": float(np.mean(summary.lengths or [0])),
+        "workers": workers, "image": f"{width_px}x{height_px}", "dataset_valid": valid,
+        "note": "includes worker start-up (Taichi compile) and each garment's mesh_gt reference fold",
+        "target_demos_per_day": 2000, "machine": _machine(),
+    }  # fmt: skip
+
+
+def bench_ik() -> dict:
+    from stages.robot import bench_ik as run
+
+    return {"benchmark": "ik", **run(), "machine": _machine()}
+
+
+def bench_writer() -> dict:
+    from stages.datasets import bench_writer as run
+
+    return {"benchmark": "writer", **run(), "machine": _machine()}

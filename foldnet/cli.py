@@ -36,17 +36,19 @@ def cmd_demo(args: argparse.Namespace) -> int:
 
     def show(key: str, p: dict) -> None:
         failed = f", {p['failed']} failed" if p["failed"] else ""
+        demos = f", {p['episodes']} demonstrations" if "episodes" in p else ""
         print(f"  {key:14s} {p['valid']:4d}/{p['meshes']:<4d} valid meshes, {p['garments']:4d} textured garments"
-              f"{failed}   preview: {p['garments_grid']}", flush=True)  # fmt: skip
+              f"{demos}{failed}   preview: {p['garments_grid']}", flush=True)  # fmt: skip
 
-    print(f"FoldNet demo: templates -> meshes -> texture candidates -> garments, {args.count} per template\n",
-          flush=True)  # fmt: skip
+    print(f"FoldNet demo: templates -> meshes -> texture candidates -> garments -> demonstrations, {args.count} "
+          f"garments and {args.demos} demonstration attempts per template\n", flush=True)  # fmt: skip
     report = run_demo(
         resolve_data_root(args.data),
         count=args.count,
         seed=args.seed,
         edge_length_m=args.edge_length,
         on_partition=show,
+        demos=args.demos,
     )
     places = {"artifacts": f"{report.data_root}/artifacts"}
     places |= {f"manifest {name}": path for name, path in report.manifests.items()}
@@ -159,6 +161,52 @@ def cmd_garments(args: argparse.Namespace) -> int:
     return 1 if cands.failures else 0
 
 
+def _size(text: str) -> tuple[int, int]:
+    try:
+        width, height = (int(v) for v in text.lower().split("x"))
+    except ValueError:
+        raise SystemExit(f"foldnet: --size {text!r}: expected WIDTHxHEIGHT, e.g. 224x224") from None
+    return width, height
+
+
+def textured_garments(
+    store, template_path: Path, count: int, seed: int, progress: bool = True, edge_length_m: float | None = None
+) -> list[tuple[str, str]]:
+    """(garment id, folder) of ``count`` textured garments of a template, made or found in ``store``."""
+    from stages.garments.generate import MeshSetRequest, generate_meshes
+    from stages.garments.mesh import MeshConfig
+    from stages.texturing.combine import Providers
+    from stages.texturing.generate import TexturingRequest, make_garments, make_texture_candidates
+
+    mesh_config = MeshConfig(edge_length_m=edge_length_m) if edge_length_m else MeshConfig()
+    request = MeshSetRequest(template_path, count=count, seed=seed, config=mesh_config)
+    meshes = generate_meshes(store, request, progress=progress)
+    cands = make_texture_candidates(store, TexturingRequest(meshes.mesh_rows, seed=seed), Providers(), progress)
+    made = make_garments(store, cands.rows, meshes.mesh_rows, progress=progress)
+    return [(r["id"], str(store.local_path(r["path"]))) for r in made.rows]
+
+
+def cmd_demos(args: argparse.Namespace) -> int:
+    from stages.datasets import validate_dataset
+    from stages.folding.demos import DemoConfig, DemoRequest, generate_demonstrations
+    from storage import ArtifactStore, resolve_data_root
+
+    width, height = _size(args.size)
+    store = ArtifactStore(resolve_data_root(args.data))
+    garments = textured_garments(store, _template_path(args.template), args.garments, args.seed,
+                                 edge_length_m=args.edge_length)  # fmt: skip
+    config = DemoConfig(mode=args.mode, strategy=args.strategy, width_px=width, height_px=height)
+    request = DemoRequest(garments, args.count, config, args.seed, args.workers)
+    summary = generate_demonstrations(Path(args.out), request, store, progress=True)
+    problems = validate_dataset(Path(args.out))
+    print(f"{summary.kept}/{summary.attempted} episodes kept ({summary.success_rate:.0%} success, "
+          f"{summary.failures_recovered} failed grasps recovered) in {args.out}; "
+          f"{summary.episodes_per_second * 86400:.0f} episodes/day at this rate")  # fmt: skip
+    for problem in problems[:10]:
+        print(f"  dataset problem: {problem}", file=sys.stderr)
+    return 1 if problems else 0
+
+
 def cmd_sim(args: argparse.Namespace) -> int:
     from stages.garments.generate import garment_seed
     from stages.garments.io import load_garment
@@ -202,6 +250,9 @@ def cmd_bench(args: argparse.Namespace) -> int:
         "sim": bench.bench_sim,
         "render": bench.bench_render,
         "garments": bench.bench_garments,
+        "demos": bench.bench_demos,
+        "ik": bench.bench_ik,
+        "writer": bench.bench_writer,
     }
     result = runs[args.target]()
     print(json.dumps(result, indent=None if args.json else 2))
@@ -217,6 +268,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--count", type=int, default=100, help="garments per template (default 100)")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--edge-length", type=float, help="mesh edge length in metres (default 0.023)")
+    p.add_argument("--demos", type=int, default=2, help="demonstration episodes to attempt per template (0: none)")
     p.set_defaults(func=cmd_demo)
 
     p = sub.add_parser("ui", help="start the Dagster UI on 127.0.0.1 with the project's persistent instance")
@@ -246,6 +298,20 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--offline-fallbacks", action="store_true", help="failing providers hand over to the offline ones")
     p.set_defaults(func=cmd_garments)
 
+    p = sub.add_parser("demos", help="scripted folding demonstrations as a LeRobot v2.1 dataset, no Dagster")
+    _data_flag(p)
+    p.add_argument("--template", required=True, help="template name (e.g. tshirt_short) or a .yaml path")
+    p.add_argument("--count", type=int, default=4, help="episodes to attempt (only successes are kept)")
+    p.add_argument("--mode", choices=["perfect", "noised"], default="perfect")
+    p.add_argument("--strategy", help="folding strategy (default: the category's; tshirt_lr is T-Shirt-2)")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--out", required=True, help="the dataset folder (created, or resumed)")
+    p.add_argument("--garments", type=int, default=2, help="textured garments to spread episodes over")
+    p.add_argument("--size", default="224x224", help="head camera image size WIDTHxHEIGHT (default 224x224)")
+    p.add_argument("--workers", type=int, default=1, help="spawned worker processes (one per core)")
+    p.add_argument("--edge-length", type=float, help="mesh edge length of new garments, metres (default 0.023)")
+    p.set_defaults(func=cmd_demos)
+
     p = sub.add_parser("sim", help="drop, drag or half-fold a garment in the cloth simulator; write the frames")
     source = p.add_mutually_exclusive_group(required=True)
     source.add_argument("--garment", help="a garment folder (from `foldnet meshes` or the store)")
@@ -263,7 +329,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=cmd_lineage)
 
     p = sub.add_parser("bench", help="benchmarks, printed as JSON")
-    p.add_argument("target", choices=["meshes", "sim", "render", "garments"])
+    p.add_argument("target", choices=["meshes", "sim", "render", "garments", "demos", "ik", "writer"])
     p.add_argument("--json", action="store_true", help="one JSON object on one line")
     p.add_argument("--count", type=int, default=40, help="garments per template (meshes)")
     p.set_defaults(func=cmd_bench)

@@ -13,6 +13,7 @@ from storage import ArtifactStore
 from .definitions import build_definitions
 from .defs.garments import garment_meshes, garment_templates
 from .defs.templates_sync import sync_templates
+from .defs.demonstrations import demonstrations
 from .defs.texturing import garments, texture_candidates
 from .instance import local_instance
 
@@ -32,9 +33,11 @@ def run_demo(
     edge_length_m: float | None = None,
     templates_dir: str | None = None,
     on_partition: Callable[[str, dict], None] | None = None,
+    demos: int = 2,
 ) -> DemoReport:
-    """One run per template partition through meshes, texture candidates and garments, like a backfill from the
-    UI; ``on_partition`` reports progress."""
+    """One run per template partition through meshes, texture candidates and garments, then ``demos`` attempted
+    perfect-mode demonstrations per template (0: none), like backfills from the UI; ``on_partition`` reports
+    progress."""
     instance = local_instance(data_root)
     defs = build_definitions(data_root, templates_dir)
     resources = defs.resources
@@ -68,6 +71,17 @@ def run_demo(
             "candidates_grid": _grid(meta["texture_candidates"]),
             "garments_grid": _grid(meta["garments"]),
         }
+        if demos:
+            demo_run = dg.materialize(
+                [garment_templates, garment_meshes, texture_candidates, garments, demonstrations],
+                selection=[demonstrations], instance=instance, resources=resources,
+                partition_key=dg.MultiPartitionKey({"template": key, "mode": "perfect"}),
+                run_config={"ops": {"demonstrations": {"config": {"episodes": demos, "seed": seed}}},
+                            "loggers": {"console": {"config": {"log_level": "WARNING"}}}},
+                tags={"foldnet/source": "demo"},
+            )  # fmt: skip
+            meta = demo_run.asset_materializations_for_node("demonstrations")[0].metadata
+            partitions[key] |= {"episodes": meta["dagster/row_count"].value, "dataset": meta["dataset"].value}
         if on_partition is not None:
             on_partition(key, partitions[key])
     store = ArtifactStore(data_root)

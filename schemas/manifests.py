@@ -98,6 +98,22 @@ GARMENTS_SCHEMA: pa.Schema = _manifest_schema(
     pa.field("n_vertices", pa.int32()),
 )
 
+DEMONSTRATIONS_SCHEMA: pa.Schema = _manifest_schema(
+    pa.field("template_name", pa.string()),
+    pa.field("category", pa.string()),
+    pa.field("garment_id", pa.string()),
+    pa.field("dataset_root", pa.string()),  # the LeRobot v2.1 dataset holding the episode
+    pa.field("episode_index", pa.int64()),
+    pa.field("video_path", pa.string()),
+    pa.field("mode", pa.string()),  # perfect | noised
+    pa.field("strategy", pa.string()),
+    pa.field("length", pa.int32()),  # steps, padding included
+    pa.field("fold_distance_m", pa.float64()),  # mean vertex distance to mesh_gt after rigid alignment
+    pa.field("failures_recovered", pa.int32()),
+    pa.field("flipped", pa.bool_()),
+    pa.field("ik_unreached_steps", pa.int32()),
+)
+
 #: Items a stage could not make (e.g. a provider that kept failing). Not artifacts: ``path`` is empty and the
 #: failed item's would-be id is ``item_id``, so a re-run retries it.
 FAILURES_SCHEMA: pa.Schema = _manifest_schema(
@@ -113,6 +129,7 @@ MANIFEST_SCHEMAS: Mapping[str, pa.Schema] = types.MappingProxyType(
         "meshes": MESHES_SCHEMA,
         "texture_candidates": TEXTURE_CANDIDATES_SCHEMA,
         "garments": GARMENTS_SCHEMA,
+        "demonstrations": DEMONSTRATIONS_SCHEMA,
         "failures": FAILURES_SCHEMA,
     }
 )

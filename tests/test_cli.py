@@ -38,8 +38,9 @@ def test_demo_end_to_end_then_lineage(tmp_path):
     data = tmp_path / "data"
     env = {k: v for k, v in os.environ.items() if k != "DAGSTER_HOME"}
     done = subprocess.run(
-        [sys.executable, "-m", "foldnet.cli", "demo", "--data", str(data), "--count", "2"],
-        cwd=REPO, env=env, capture_output=True, text=True, timeout=300,
+        [sys.executable, "-m", "foldnet.cli", "demo", "--data", str(data), "--count", "2", "--demos", "1",
+         "--edge-length", "0.045"],
+        cwd=REPO, env=env, capture_output=True, text=True, timeout=600,
     )  # fmt: skip
     assert done.returncode == 0, done.stderr[-2000:]
     for name in ("hoodie", "trousers", "tshirt_long", "tshirt_short", "vest"):
@@ -60,11 +61,20 @@ def test_demo_end_to_end_then_lineage(tmp_path):
     assert all(ancestor in out.stdout for ancestor in (garments[0]["candidates_id"], garments[0]["mesh_id"]))
     assert meshes[0]["parent_ids"][0] in out.stdout  # the template snapshot
 
+    # demonstrations: a LeRobot dataset per template, each kept episode a manifest row under its garment
+    from stages.datasets import validate_dataset
+
+    episodes = store.manifest("demonstrations").read().to_pylist()
+    assert {e["template_name"] for e in episodes} <= {"hoodie", "trousers", "tshirt_long", "tshirt_short", "vest"}
+    assert len(episodes) >= 3 and {e["garment_id"] for e in episodes} <= {g["id"] for g in garments}
+    for root in {e["dataset_root"] for e in episodes}:
+        assert validate_dataset(Path(root)) == []
+
     # the runs are in the persistent instance the UI will read
     from dagster import DagsterInstance
 
     instance = DagsterInstance.from_config(str(data / "dagster"))
-    assert len(instance.get_runs()) == 5
+    assert len(instance.get_runs()) == 10  # per template: meshes -> garments, then demonstrations
 
 
 def test_sim_command_writes_frames_and_pictures(tmp_path):

@@ -10,9 +10,10 @@ from scipy.spatial.transform import Rotation
 
 @dataclass(frozen=True)
 class FoldMetricConfig:
-    #: success when the mean vertex distance to mesh_gt after rigid alignment is below this (metres); calibrated
-    #: on this simulator (see the README: scripted folds from randomized starts vs. deliberately wrong folds)
-    threshold_m: float = 0.03
+    #: success when the mean vertex distance to mesh_gt after rigid alignment is below this (metres). Provisional,
+    #: from 8 t-shirt folds on this simulator: scripted folds from randomized starts scored 0.010-0.123 (median
+    #: 0.07), the same starts folded without the last move 0.11-0.18 (see the README's calibration notes)
+    threshold_m: float = 0.08
 
     def __post_init__(self) -> None:
         if self.threshold_m <= 0:

@@ -121,6 +121,6 @@ def test_metric_is_invariant_to_rigid_motion_and_sensitive_to_a_wrong_fold(tshir
     top = wrong[:, 1] > 0
     wrong[top, 1] = -wrong[top, 1]  # the top half folded down instead of the bottom up
     wrong[top, 2] += 0.01
-    assert aligned_distance(wrong, v) > 3 * FoldMetricConfig().threshold_m
+    assert aligned_distance(wrong, v) > FoldMetricConfig().threshold_m
     with pytest.raises(ValueError, match="shape"):
         aligned_distance(v[:-1], v)

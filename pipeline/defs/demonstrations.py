@@ -1,0 +1,101 @@
+"""Demonstrations: scripted folding episodes per template and data mode, as LeRobot v2.1 datasets."""
+# No `from __future__ import annotations`: Dagster reads the config and resource annotations at runtime.
+
+import sys
+import warnings
+from collections import Counter
+from pathlib import Path
+
+import dagster as dg
+
+from stages.datasets import validate_dataset
+from stages.folding.demos import DEMOS_CODE_VERSION, DemoConfig, DemoRequest, generate_demonstrations
+from stages.folding.expert import NoiseConfig
+from storage import artifact_id
+
+from .outputs import versioned_output
+from .partitions import demo_partitions
+from .resources import StoreResource
+
+
+class DemonstrationsConfig(dg.Config):
+    episodes: int = 4  # attempts per materialization; only successful episodes are kept
+    noise_miss_probability: float = NoiseConfig.miss_probability  # noised mode: per move, a shifted grasp
+    noise_jitter_m: float = NoiseConfig.jitter_m  # noised mode: std of per-step target noise, metres
+    width_px: int = 224
+    height_px: int = 224
+    seed: int = 0
+    workers: int = 1  # spawned processes on this machine (a run launcher spreads partitions over machines)
+
+
+with warnings.catch_warnings():  # the mapping is marked beta; it is the documented way to read a 1-D upstream
+    warnings.simplefilter("ignore", dg.BetaWarning)
+    _BY_TEMPLATE = dg.MultiToSingleDimensionPartitionMapping("template")
+
+
+@dg.asset(
+    partitions_def=demo_partitions,
+    ins={"garments": dg.AssetIn(partition_mapping=_BY_TEMPLATE)},
+    code_version=DEMOS_CODE_VERSION,
+    group_name="demonstrations",
+    kinds={"lerobot", "parquet"},
+)
+def demonstrations(
+    context: dg.AssetExecutionContext, config: DemonstrationsConfig, store: StoreResource, garments: list
+):
+    """Scripted keypoint folds of this template's garments (perfect or noised + recovery), rendered from the
+    head camera; the kept episodes of a LeRobot v2.1 dataset at ``<data>/datasets/<mode>/<template>``."""
+    keys = context.partition_key.keys_by_dimension
+    template, mode = keys["template"], keys["mode"]
+    artifact_store = store.store()
+    rows = {r["id"]: r for r in artifact_store.manifest("garments").read().to_pylist()}
+    folders = [(g, str(artifact_store.local_path(rows[g]["path"]))) for g in garments]
+    root = Path(artifact_store.root) / "datasets" / mode / template
+    demo = DemoConfig(
+        mode=mode, width_px=config.width_px, height_px=config.height_px,
+        noise=NoiseConfig(miss_probability=config.noise_miss_probability, jitter_m=config.noise_jitter_m),
+    )  # fmt: skip
+    summary = generate_demonstrations(
+        root, DemoRequest(folders, config.episodes, demo, config.seed, config.workers), artifact_store,
+        progress=sys.stderr.isatty(), partition=context.partition_key, run_id=context.run.run_id,
+    )  # fmt: skip
+    kept = [
+        r for r in artifact_store.manifest("demonstrations").read().to_pylist()
+        if r["dataset_root"] == str(root.resolve())
+    ]  # fmt: skip
+    if kept and (problems := validate_dataset(root)):
+        raise RuntimeError(f"dataset {root} is invalid: {problems[:5]}")
+    lengths = Counter(10 * (r["length"] // 10) for r in kept)
+    metadata = {
+        "dataset": dg.MetadataValue.path(str(root)),
+        "dagster/row_count": len(kept),
+        "attempted_now": summary.attempted,
+        "kept_now": summary.kept,
+        "success_rate_now": round(summary.success_rate, 3),
+        "failed_grasps_recovered_now": summary.failures_recovered,
+        "episode_length_histogram": dg.MetadataValue.json({f"{k}-{k + 9}": v for k, v in sorted(lengths.items())}),
+        "episodes_per_day_now": round(summary.episodes_per_second * 86400, 1),
+    }
+    if kept:
+        metadata["sample_video"] = dg.MetadataValue.path(kept[-1]["video_path"])
+        metadata |= _thumbnail(kept[-1]["video_path"])
+    ids = [r["id"] for r in kept]
+    return versioned_output(ids, artifact_id("demoset", sorted(ids), {}, None, DEMOS_CODE_VERSION), metadata)
+
+
+def _thumbnail(video_path: str) -> dict:
+    """A strip of frames from a sample episode, inline in the asset's metadata."""
+    import io
+
+    import numpy as np
+    from PIL import Image
+
+    from stages.datasets import decode_video
+
+    from .outputs import thumbnail_markdown
+
+    frames = decode_video(Path(video_path))
+    strip = np.concatenate([frames[i] for i in np.linspace(0, len(frames) - 1, 6).astype(int)], axis=1)
+    buf = io.BytesIO()
+    Image.fromarray(strip).save(buf, format="PNG")
+    return {"sample_episode": dg.MetadataValue.md(thumbnail_markdown(buf.getvalue(), width_px=900))}

@@ -1,0 +1,303 @@
+"""Demonstrations: scripted folding episodes on textured garments, rendered from the head camera and written
+as a LeRobot v2.1 dataset, with one manifest row per kept episode.
+
+:func:`demo_worker` is the unit of work (one episode) that a spawned process pool here, or a distributed
+engine elsewhere, calls: it runs the episode, judges it against mesh_gt, and for a success renders nothing
+more but returns the episode encoded (video staged, stats computed) for the single writer to commit.
+Each worker process keeps one simulator, renderer and IK solver (Taichi and GL contexts are per process).
+"""
+
+from __future__ import annotations
+
+import multiprocessing
+import time
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Iterator
+
+import numpy as np
+from pydantic_core import to_jsonable_python
+from tqdm import tqdm
+
+from stages.datasets import EpisodeFormat, LeRobotWriter, PreparedEpisode
+from stages.garments.io import load_garment
+from stages.rendering import GripperPose, Renderer, Scene
+from stages.robot import JOINT_NAMES, BimanualIK
+from stages.simulation.action import ACTION_DIM
+from stages.simulation.env import ResetOptions
+from stages.texturing.export import load_texture
+from storage import ArtifactStore, artifact_id, canonical_json, content_hash
+
+from .episode import DEMO_SIM, EpisodeConfig, Mode, fold_score, reference_fold, run_episode
+from .expert import NoiseConfig
+from .metric import FoldMetricConfig
+
+DEMOS_CODE_VERSION = "demos-1"
+VIDEO_KEY = "observation.images.head"
+ROBOT_TYPE = "foldnet_bimanual_ur10e"
+FPS = round(1.0 / DEMO_SIM.control_dt_s)
+_AXES = ["left_x", "left_y", "left_z", "left_grip", "right_x", "right_y", "right_z", "right_grip"]
+
+
+def dataset_features(width_px: int, height_px: int) -> dict:
+    """The dataset's columns: LeRobot's (state, action, head video) and ours (weight, stage, mode, garment,
+    joint angles)."""
+    return {
+        "observation.state": {"dtype": "float32", "shape": [ACTION_DIM], "names": _AXES},
+        "action": {"dtype": "float32", "shape": [ACTION_DIM], "names": _AXES},
+        VIDEO_KEY: {"dtype": "video", "shape": [height_px, width_px, 3], "names": ["height", "width", "channels"]},
+        "weight": {"dtype": "float32", "shape": [1], "names": None},
+        "stage": {"dtype": "int64", "shape": [1], "names": None},
+        "mode": {"dtype": "string", "shape": [1], "names": None},
+        "garment_id": {"dtype": "string", "shape": [1], "names": None},
+        "joint_angles": {"dtype": "float32", "shape": [len(JOINT_NAMES)], "names": list(JOINT_NAMES)},
+    }
+
+
+@dataclass(frozen=True)
+class DemoConfig:
+    mode: Mode = "perfect"
+    strategy: str | None = None
+    reset: ResetOptions = field(default_factory=ResetOptions)  # the randomized start (ResetOptions(perfect=True): flat)
+    width_px: int = 224
+    height_px: int = 224
+    noise: NoiseConfig = field(default_factory=NoiseConfig)
+    metric: FoldMetricConfig = field(default_factory=FoldMetricConfig)
+
+    def __post_init__(self) -> None:
+        if self.width_px % 2 or self.height_px % 2 or min(self.width_px, self.height_px) < 32:
+            raise ValueError(f"image size {self.width_px}x{self.height_px}: even sides of at least 32 px (yuv420p)")
+
+    def episode_config(self) -> EpisodeConfig:
+        return EpisodeConfig(mode=self.mode, strategy=self.strategy, reset=self.reset, noise=self.noise)
+
+
+@dataclass(frozen=True)
+class EpisodeTask:
+    garment_id: str
+    garment_dir: str  # a textured garment artifact folder (GLB + texture + sidecar)
+    seed: int
+    config: DemoConfig
+    format: EpisodeFormat
+
+
+@dataclass(frozen=True)
+class EpisodeOutcome:
+    task: EpisodeTask
+    success: bool
+    distance_m: float
+    length: int
+    failures: int
+    flipped: bool
+    completed: bool
+    ik_failures: int  # steps whose targets the robot could not reach (recorded, not clipped)
+    prepared: PreparedEpisode | None  # encoded and staged, for successes only
+    seconds: float
+    template: str
+    category: str
+    strategy: str
+
+
+class _WorkerContext:
+    """One simulator, renderer and IK per process, plus mesh_gt per (garment, strategy, flip)."""
+
+    def __init__(self):
+        from stages.simulation.env import ClothEnv
+
+        self.env = ClothEnv(DEMO_SIM)
+        self.ik = BimanualIK()
+        self.renderers: dict[tuple[int, int], Renderer] = {}
+        self.references: dict[tuple, np.ndarray] = {}
+
+    def renderer(self, width: int, height: int) -> Renderer:
+        if (width, height) not in self.renderers:
+            self.renderers[(width, height)] = Renderer(self.ik.robot.head_camera(width, height), Scene())
+        return self.renderers[(width, height)]
+
+
+_CONTEXT: _WorkerContext | None = None  # the per-process worker context (see _WorkerContext)
+
+
+def demo_worker(task: EpisodeTask) -> EpisodeOutcome:
+    """Run, judge and (for a success) render and encode one episode."""
+    global _CONTEXT
+    _CONTEXT = _CONTEXT or _WorkerContext()
+    ctx, cfg = _CONTEXT, task.config
+    start = time.perf_counter()
+    garment = load_garment(task.garment_dir)
+    frames: list[tuple[np.ndarray, list[GripperPose]]] = []
+
+    def keep(obs) -> None:
+        grippers = [GripperPose(tuple(obs.grippers[g].position), obs.grippers[g].closed) for g in ("left", "right")]
+        frames.append((obs.vertices.astype(np.float32), grippers))
+
+    episode = run_episode(ctx.env, garment, task.seed, cfg.episode_config(), on_step=keep)
+    key = (task.garment_id, episode.strategy, episode.flipped)
+    if key not in ctx.references:
+        ctx.references[key] = reference_fold(ctx.env, garment, episode.strategy, episode.flipped)
+    distance, success = fold_score(episode, ctx.references[key], cfg.metric)
+    prepared, ik_failures = None, 0
+    if success:
+        renderer = ctx.renderer(cfg.width_px, cfg.height_px)
+        renderer.set_garment(garment, load_texture(task.garment_dir))
+        video = np.stack([renderer.render(v, g, depth=False, mask=False).rgb for v, g in frames])
+        joints, ik_failures = _joint_angles(ctx.ik, episode.states)
+        columns = {
+            "observation.state": episode.states, "action": episode.actions, "weight": episode.weights,
+            "stage": episode.stages, "mode": episode.mode, "garment_id": task.garment_id, "joint_angles": joints,
+        }  # fmt: skip
+        prepared = task.format.prepare(columns, {VIDEO_KEY: video}, task_text(garment.category, episode.strategy))
+    return EpisodeOutcome(
+        task, success, distance, episode.length, episode.failures, episode.flipped, episode.completed, ik_failures,
+        prepared, time.perf_counter() - start, garment.template, garment.category, episode.strategy,
+    )  # fmt: skip
+
+
+def _joint_angles(ik: BimanualIK, states: np.ndarray) -> tuple[np.ndarray, int]:
+    """Joint angles (JOINT_NAMES order) that put the tips where the states say, warm-started step to step."""
+    out = np.zeros((len(states), len(JOINT_NAMES)), np.float32)
+    previous, unreached = None, 0
+    for t, s in enumerate(states):
+        result = ik.solve(s[0:3], s[4:7], q_init=previous)
+        unreached += not result.ok
+        out[t] = ik.robot.joint_angles(result.arm_q, bool(s[3] > 0.5), bool(s[7] > 0.5))
+        previous = result
+    return out, unreached
+
+
+def task_text(category: str, strategy: str) -> str:
+    how = {"tshirt_lr": "sleeves in, then left onto right"}.get(strategy, "with the scripted keypoint strategy")
+    return f"fold the {category} ({how})"
+
+
+@dataclass(frozen=True)
+class DemoRequest:
+    garments: list[tuple[str, str]]  # (garment id, garment folder), used round robin
+    episodes: int  # attempts; only successes are kept
+    config: DemoConfig = field(default_factory=DemoConfig)
+    seed: int = 0
+    workers: int = 1
+
+
+@dataclass(frozen=True)
+class DemoSummary:
+    attempted: int
+    kept: int
+    success_rate: float
+    lengths: list[int]
+    failures_recovered: int
+    ik_unreached_steps: int
+    seconds: float
+    outcomes: list[dict]  # per attempt: garment, seed, success, distance, length, flipped, failures
+
+    @property
+    def episodes_per_second(self) -> float:
+        return self.attempted / self.seconds if self.seconds else 0.0
+
+
+DEMOS_STAGE = "folding.demonstrations"
+
+
+def _episode_row(aid, outcome: EpisodeOutcome, info, params, root, partition, run_id, store: ArtifactStore) -> dict:
+    digest, size = content_hash(store.fs, str(info.data_path))
+    video = str(next(iter(info.video_paths.values())))
+    task = outcome.task
+    return {
+        "id": aid, "kind": "episode", "stage": DEMOS_STAGE, "partition": partition, "parent_ids": [task.garment_id],
+        "params_json": canonical_json(params), "seed": task.seed, "code_version": DEMOS_CODE_VERSION,
+        "content_hash": digest, "path": str(info.data_path), "size_bytes": size, "run_id": run_id,
+        "template_name": outcome.template, "category": outcome.category, "garment_id": task.garment_id,
+        "dataset_root": str(Path(root).resolve()), "episode_index": info.episode_index, "video_path": video,
+        "mode": task.config.mode, "strategy": outcome.strategy, "length": outcome.length,
+        "fold_distance_m": outcome.distance_m, "failures_recovered": outcome.failures, "flipped": outcome.flipped,
+        "ik_unreached_steps": outcome.ik_failures,
+    }  # fmt: skip
+
+
+def _failed_row(aid: str, outcome: EpisodeOutcome, partition, run_id) -> dict:
+    why = "did not finish within max_steps" if not outcome.completed else (
+        f"fold distance {outcome.distance_m:.4f} m is not below the success threshold")  # fmt: skip
+    fid = artifact_id("failure", [aid], {}, None, DEMOS_STAGE)
+    return {
+        "id": fid, "kind": "failure", "stage": DEMOS_STAGE, "partition": partition,
+        "parent_ids": [outcome.task.garment_id], "params_json": "{}", "seed": outcome.task.seed,
+        "code_version": DEMOS_CODE_VERSION, "content_hash": "", "path": "", "size_bytes": 0, "run_id": run_id,
+        "item_id": aid, "provider": "scripted-expert", "error": f"episode rejected: {why}",
+    }  # fmt: skip
+
+
+def episode_seed(base_seed: int, index: int) -> int:
+    return int(np.random.SeedSequence([base_seed, index, 0xF01D]).generate_state(1)[0])
+
+
+def recipe(config: DemoConfig) -> dict:
+    """Everything besides garment and seed that decides an episode (image size, metric and the full episode
+    config with its noise, motion, monitor and reset settings; the simulator): part of its artifact id."""
+    return to_jsonable_python({"demo": config, "episode": config.episode_config(), "sim": DEMO_SIM})
+
+
+def _outcomes(tasks: list[EpisodeTask], workers: int) -> Iterator[EpisodeOutcome]:
+    if workers <= 1:
+        yield from map(demo_worker, tasks)
+        return
+    spawn = multiprocessing.get_context("spawn")  # never fork a process that may hold Taichi or GL state
+    with ProcessPoolExecutor(workers, mp_context=spawn) as pool:
+        yield from pool.map(demo_worker, tasks)
+
+
+def generate_demonstrations(
+    root: Path, request: DemoRequest, store: ArtifactStore | None = None, progress: bool = False,
+    partition: str | None = None, run_id: str | None = None,
+) -> DemoSummary:  # fmt: skip
+    """Attempt ``request.episodes`` episodes and commit the successful ones to the dataset at ``root``.
+
+    With a ``store``, each kept episode gets a ``demonstrations`` manifest row (parents: its garment) and each
+    failed attempt a ``failures`` row; attempts already recorded there for this dataset are not run again."""
+    cfg = request.config
+    writer = LeRobotWriter(root, FPS, dataset_features(cfg.width_px, cfg.height_px), ROBOT_TYPE)
+    params = recipe(cfg) | {"dataset_root": str(Path(root).resolve())}
+    done = set()
+    if store is not None:
+        done = store.manifest("demonstrations").ids() | set(store.manifest("failures").read(
+            {"stage": DEMOS_STAGE}).column("item_id").to_pylist())  # fmt: skip
+    tasks, ids = [], {}
+    for i in range(request.episodes):
+        gid, folder = request.garments[i % len(request.garments)]
+        seed = episode_seed(request.seed, i)
+        aid = artifact_id("episode", [gid], params, seed, DEMOS_CODE_VERSION)
+        if aid not in done:
+            tasks.append(EpisodeTask(gid, folder, seed, cfg, writer.format))
+            ids[(gid, seed)] = aid
+    start, kept, records = time.perf_counter(), 0, []
+    bar = tqdm(total=len(tasks), desc=f"demos ({cfg.mode})", unit="ep", disable=not progress)
+    try:
+        for n, outcome in enumerate(_outcomes(tasks, request.workers), start=1):
+            aid = ids[(outcome.task.garment_id, outcome.task.seed)]
+            if outcome.prepared is not None:
+                info = writer.add_prepared(outcome.prepared)
+                kept += 1
+                if store is not None:
+                    store.manifest("demonstrations").append([_episode_row(aid, outcome, info, params, root, partition, run_id, store)])
+            elif store is not None:
+                store.manifest("failures").append([_failed_row(aid, outcome, partition, run_id)])
+            records.append({
+                "garment_id": outcome.task.garment_id, "seed": outcome.task.seed, "success": outcome.success,
+                "distance_m": outcome.distance_m, "length": outcome.length, "flipped": outcome.flipped,
+                "failures": outcome.failures, "completed": outcome.completed, "seconds": outcome.seconds,
+                "ik_unreached_steps": outcome.ik_failures,
+            })  # fmt: skip
+            elapsed = time.perf_counter() - start
+            bar.set_postfix(ep_per_s=f"{n / elapsed:.2f}", success=f"{kept / n:.0%}")
+            bar.update()
+    finally:
+        bar.close()
+        writer.close()
+    return DemoSummary(
+        attempted=len(records), kept=kept, success_rate=kept / max(len(records), 1),
+        lengths=[r["length"] for r in records if r["success"]],
+        failures_recovered=sum(r["failures"] for r in records),
+        ik_unreached_steps=sum(r["ik_unreached_steps"] for r in records), seconds=time.perf_counter() - start,
+        outcomes=records,
+    )  # fmt: skip
+
