@@ -22,6 +22,7 @@ from .topology import ClothTopology, build_topology
 
 
 _UNKNOWN_MOTION_M = 0.05  # assumed cloth travel per step before the first step has been measured
+_STILL = 0.1  # a vertex that moved less than this many thicknesses since its last collision search is still
 
 
 class SimConfig(BaseModel):
@@ -111,6 +112,7 @@ class ClothEnv:
                          m.bend_compliance_m_per_n)  # fmt: skip
         self.time_s = 0.0
         self._last_motion_m = _UNKNOWN_MOTION_M
+        self.solver.assume_motion(1.5 * _UNKNOWN_MOTION_M)
         for g in self.grippers.values():
             g.closed, g.grasped = False, np.zeros(0, dtype=np.int64)
             g.position = np.array(HOME_M)
@@ -194,25 +196,21 @@ class ClothEnv:
             # travel in the last step, at most `collision_detections` times per step.
             searches = int(np.clip(np.ceil(self._last_motion_m / (0.5 * m.thickness_m)), 1, cfg.collision_detections))
             detect_every = max(1, cfg.substeps // searches)
-            before = self.solver.positions() if cfg.self_collision else None
+            travel = [ends[g] - starts[g] for g in GRIPPERS]
+            self.solver.begin_step(n, *travel)
             for s in range(cfg.substeps):
                 if cfg.self_collision and s % detect_every == 0:
-                    # Candidates must cover how far cloth moves until the next search: from the last step's
-                    # largest free motion.
-                    motion = self._last_motion_m * detect_every / cfg.substeps
-                    reach = float(np.clip(m.thickness_m + 1.5 * motion, 1.5 * m.thickness_m, 0.03))
-                    self.solver.find_candidates(n, self.solver.n_faces, reach + 0.5 * edge, reach)
+                    # Candidates must cover how cloth moves until the next search: each vertex is expected to
+                    # travel as in the last step.
+                    self.solver.find_candidates(edge, m.thickness_m, detect_every / cfg.substeps,
+                                                _STILL * m.thickness_m)
                 u = (s + 1) / cfg.substeps
                 left = starts["left"] + u * (ends["left"] - starts["left"])
                 right = starts["right"] + u * (ends["right"] - starts["right"])
                 self.solver.substep(n, dt, damping, cfg.gravity_m_s2, left, right, m.thickness_m,
                                     int(cfg.self_collision), m.friction_static, m.friction_dynamic)  # fmt: skip
             self.time_s += cfg.control_dt_s
-            if before is not None:
-                moved = np.linalg.norm(self.solver.positions() - before, axis=1)
-                for g in self.grippers.values():
-                    moved[g.grasped] = 0.0  # held vertices move with the gripper, not into other cloth
-                self._last_motion_m = float(moved.max()) if len(moved) else 0.0
+            self._last_motion_m = self.solver.end_step(n)
 
     def _settle(self, steps: int) -> None:
         still = {g: self.grippers[g].position.copy() for g in GRIPPERS}

@@ -23,7 +23,8 @@ _SERIAL = current_backend() == "cpu"  # GPUs run every loop in parallel (colours
 
 CANDIDATES_PER_VERTEX = 12
 _MAX_RING = 48  # average size of a vertex's 2-ring neighbourhood we have room for (about 19 on our meshes)
-_CELLS_PER_FACE = 27  # a face's grown bounding box spans at most 3 cells per axis
+_CELLS_PER_VERTEX = 27  # a vertex's box is at most two cells wide: it spans at most 3 cells per axis
+_RAW_PER_VERTEX = 32  # room for a vertex's faces that pass the tests before the rest-pose filter
 _HASH_SLOTS = 1 << 16
 _EPS = 1e-9
 
@@ -31,9 +32,9 @@ vec3 = ti.types.vector(3, ti.f32)
 
 
 @ti.func
-def _cell_hash(c):
+def _cell_hash(c, slots):
     h = (c[0] * 73856093) ^ (c[1] * 19349663) ^ (c[2] * 83492791)
-    return h & (_HASH_SLOTS - 1)
+    return h & (slots - 1)
 
 
 @ti.func
@@ -75,13 +76,21 @@ class ClothSolver:
         self.slot_count = ti.field(ti.i32, _HASH_SLOTS)
         self.slot_start = ti.field(ti.i32, _HASH_SLOTS + 1)
         self.slot_fill = ti.field(ti.i32, _HASH_SLOTS)
-        self.hashed_faces = ti.field(ti.i32, F * _CELLS_PER_FACE)
-        # per-face data computed once per search: corner a, unit normal, edges, projection basis
-        self.face_a = ti.Vector.field(3, ti.f32, F)
-        self.face_normal = ti.Vector.field(3, ti.f32, F)
-        self.face_e0 = ti.Vector.field(3, ti.f32, F)
-        self.face_e1 = ti.Vector.field(3, ti.f32, F)
-        self.face_basis = ti.Vector.field(4, ti.f32, F)  # d00, d01, d11, 1/det (0 when degenerate)
+        self.hashed = ti.field(ti.i32, V * _CELLS_PER_VERTEX)  # vertex ids by cell
+        self.hashed_x = ti.Vector.field(4, ti.f32, V * _CELLS_PER_VERTEX)  # their position and uncertainty
+        self.hashed_travel = ti.Vector.field(3, ti.f32, V * _CELLS_PER_VERTEX)
+        self.x_step = ti.Vector.field(3, ti.f32, V)  # positions at the start of the control step
+        self.motion = ti.Vector.field(3, ti.f32, V)  # travel in the last control step (the estimate for this one)
+        self.uncertain = ti.field(ti.f32, V)  # how far it may be off, at least half its length
+        self.travel = ti.Vector.field(3, ti.f32, V)  # expected travel until the next search
+        self.grow = ti.field(ti.f32, V)  # how far the vertex may be off that
+        self.raw_face = ti.field(ti.i32, (V, _RAW_PER_VERTEX))
+        self.raw_signed = ti.field(ti.f32, (V, _RAW_PER_VERTEX))
+        self.n_raw = ti.field(ti.i32, V)
+        self.x_ref = ti.Vector.field(3, ti.f32, V)  # where the vertex was when it was last active
+        self.active = ti.field(ti.i32, V)  # may have moved since: its pairs are searched again
+        self.slot_active = ti.field(ti.i32, _HASH_SLOTS)  # how many of a slot's vertices (the first ones) are
+        self.previous_distance = ti.field(ti.f32, (V, K))
         self.candidate = ti.field(ti.i32, (V, K))
         self.candidate_distance = ti.field(ti.f32, (V, K))
         self.candidate_side = ti.field(ti.f32, (V, K))
@@ -124,6 +133,8 @@ class ClothSolver:
         self.ring_id.from_numpy(_pad(topology.ring_ids, self.max_vertices * _MAX_RING, np.int32))
         self.n_candidates.fill(0)
         self.n_previous.fill(0)
+        self.assume_motion(0.0)
+        self.x_ref.fill(np.inf)  # every vertex is active at the first search
 
     def positions(self) -> np.ndarray:
         return self.x.to_numpy()[: self.n_vertices].astype(np.float64)
@@ -223,13 +234,83 @@ class ClothSolver:
                         self.x[i] -= slide * ti.min(mu_dynamic * depth / ls, 1.0)
             self.v[i] = (self.x[i] - self.x_prev[i]) / dt
 
-    # ---- collision candidates, once per control step -------------------------------------------------------
-    @ti.kernel
-    def find_candidates(self, n: ti.i32, n_faces: ti.i32, cell: ti.f32, reach: ti.f32):
-        """Faces within ``reach`` of each vertex (projection inside the face), its rest-pose neighbours excluded.
+    # ---- collision candidates, searched as often as the motion needs ----------------------------------------
+    def assume_motion(self, travel_m: float) -> None:
+        """Before any step has been measured: each vertex may travel this far in any direction per step."""
+        self.motion.fill(0.0)
+        self.uncertain.fill(travel_m)
 
-        Each face is hashed into every cell its bounding box (grown by ``reach``) touches, so a vertex looks in
-        its own cell only (a face touches at most 27 cells, which the entry buffer has room for).
+    @ti.kernel
+    def begin_step(self, n: ti.i32, left_travel: vec3, right_travel: vec3):
+        """Record where the step starts; a held vertex will move as its gripper does this step."""
+        ti.loop_config(serialize=_SERIAL)
+        for i in range(n):
+            self.x_step[i] = self.x[i]
+            g = self.grasped_by[i]
+            if g >= 0:
+                self.motion[i] = left_travel if g == 0 else right_travel
+                self.uncertain[i] = 0.5 * self.motion[i].norm()
+
+    @ti.kernel
+    def end_step(self, n: ti.i32) -> ti.f32:
+        """Each vertex's travel over the step (the next step's estimate); returns the largest of the free ones."""
+        largest = 0.0
+        ti.loop_config(serialize=_SERIAL)
+        for i in range(n):
+            moved = self.x[i] - self.x_step[i]
+            self.motion[i] = moved
+            self.uncertain[i] = 0.5 * moved.norm()
+            if self.grasped_by[i] < 0:
+                ti.atomic_max(largest, moved.norm())
+        return largest
+
+    def find_candidates(self, cell: float, thickness: float, fraction: float, still_m: float,
+                        max_reach: float = 0.03) -> None:  # fmt: skip
+        """Update the collision candidates (see :meth:`_find_candidates`) for the next ``fraction`` of a step;
+        ``cell`` at least a face's size.
+
+        A vertex is active when it may have moved more than ``still_m`` since it was last active, counting its
+        expected travel until the next search. Pairs of a vertex and a face that are both still keep their result
+        from the last search; when nothing is active, nothing is done.
+        """
+        if self._mark_active(self.n_vertices, fraction, still_m, 0.5 * max_reach, 0.25 * max_reach) == 0:
+            return
+        cell = max(cell, 0.5 * max_reach)  # a vertex's box is at most two cells wide: it spans at most 3 per axis
+        slots = min(_HASH_SLOTS, 1 << max(1, 2 * self.n_vertices - 1).bit_length())  # a power of two >= 2n
+        self._find_candidates(self.n_vertices, self.n_faces, cell, thickness, max_reach, slots)
+
+    @ti.kernel
+    def _mark_active(self, n: ti.i32, fraction: ti.f32, still: ti.f32, max_travel: ti.f32, max_grow: ti.f32) -> ti.i32:
+        active = 0
+        ti.loop_config(serialize=_SERIAL)
+        for i in range(n):
+            travel = fraction * self.motion[i]
+            length = travel.norm()
+            if length > max_travel:
+                travel *= max_travel / length
+            self.travel[i] = travel
+            self.grow[i] = ti.min(fraction * self.uncertain[i], max_grow)
+            self.active[i] = 0
+            if travel.norm() + self.grow[i] + (self.x[i] - self.x_ref[i]).norm() > still:
+                self.active[i] = 1
+                self.x_ref[i] = self.x[i]
+                active += 1
+        return active
+
+    @ti.kernel
+    def _find_candidates(self, n: ti.i32, n_faces: ti.i32, cell: ti.f32, thickness: ti.f32, max_reach: ti.f32,
+                         slots: ti.i32):  # fmt: skip
+        """Faces near each vertex (projection inside the face), its rest-pose neighbours excluded.
+
+        Until the next search a vertex is expected to travel as far as in the last step (scaled to the
+        interval), give or take half that (``grow``); a face travels with its corners. A pair is a candidate when
+        the vertex is within reach of the face's plane now or at its expected place at the next search, or
+        crosses the plane in between: reach is the thickness plus both uncertainties, at least 1.5 thicknesses;
+        pairs farther than ``max_reach`` now are left out. Co-moving cloth thus needs no more reach than still
+        cloth. Vertices are hashed by the box of their path, the active ones first in each cell; each face visits
+        the cells of its path's box grown by its reach (a still face: only the active vertices there), and a pair
+        of overlapping boxes is tested in one cell only, the one holding the overlap's lowest corner. A still
+        vertex keeps its candidates among still faces.
         """
         ti.loop_config(serialize=_SERIAL)
         for i in range(n):
@@ -237,64 +318,117 @@ class ClothSolver:
             for k in range(self.n_candidates[i]):
                 self.previous[i, k] = self.candidate[i, k]
                 self.previous_side[i, k] = self.candidate_side[i, k]
+                self.previous_distance[i, k] = self.candidate_distance[i, k]
+            self.n_raw[i] = 0
         ti.loop_config(serialize=_SERIAL)
+        for s in range(slots):
+            self.slot_count[s] = 0
+            self.slot_active[s] = 0
+        ti.loop_config(serialize=_SERIAL)
+        for i in range(n):
+            lo, hi = self._swept_cells(i, cell)
+            for qx, qy, qz in ti.ndrange((lo[0], hi[0] + 1), (lo[1], hi[1] + 1), (lo[2], hi[2] + 1)):
+                s = _cell_hash(ti.Vector([qx, qy, qz]), slots)
+                ti.atomic_add(self.slot_count[s], 1)
+                ti.atomic_add(self.slot_active[s], self.active[i])
+        ti.loop_config(serialize=True)  # prefix sum: serial on every backend
+        for s in range(slots):
+            self.slot_start[s + 1] = self.slot_start[s] + self.slot_count[s]
+            self.slot_fill[s] = self.slot_start[s]
+        for active in ti.static(range(1, -1, -1)):  # the active vertices first
+            ti.loop_config(serialize=_SERIAL)
+            for i in range(n):
+                if self.active[i] == active:
+                    lo, hi = self._swept_cells(i, cell)
+                    for qx, qy, qz in ti.ndrange((lo[0], hi[0] + 1), (lo[1], hi[1] + 1), (lo[2], hi[2] + 1)):
+                        e = ti.atomic_add(self.slot_fill[_cell_hash(ti.Vector([qx, qy, qz]), slots)], 1)
+                        self.hashed[e] = i
+                        self.hashed_x[e] = ti.Vector([self.x[i][0], self.x[i][1], self.x[i][2], self.grow[i]])
+                        self.hashed_travel[e] = self.travel[i]
         ti.loop_config(serialize=_SERIAL)
         for f in range(n_faces):
             t = self.face[f]
-            a = self.x[t[0]]
-            e0, e1 = self.x[t[1]] - a, self.x[t[2]] - a
+            a, b, c = self.x[t[0]], self.x[t[1]], self.x[t[2]]
+            e0, e1 = b - a, c - a
             normal = e0.cross(e1)
             ln = normal.norm()
             d00, d01, d11 = e0.dot(e0), e0.dot(e1), e1.dot(e1)
             det = d00 * d11 - d01 * d01
-            inv = 0.0
             if ln > _EPS and det > _EPS * _EPS:
+                normal /= ln
                 inv = 1.0 / det
-            self.face_a[f], self.face_e0[f], self.face_e1[f] = a, e0, e1
-            self.face_normal[f] = normal / ti.max(ln, _EPS)
-            self.face_basis[f] = ti.Vector([d00, d01, d11, inv])
-        for s in range(_HASH_SLOTS):
-            self.slot_count[s] = 0
-        ti.loop_config(serialize=_SERIAL)
-        for f in range(n_faces):
-            lo, hi = self._face_cells(f, cell, reach)
-            for c in ti.grouped(ti.ndrange((lo[0], hi[0] + 1), (lo[1], hi[1] + 1), (lo[2], hi[2] + 1))):
-                ti.atomic_add(self.slot_count[_cell_hash(c)], 1)
-        ti.loop_config(serialize=True)  # prefix sum: serial on every backend
-        for s in range(_HASH_SLOTS):
-            self.slot_start[s + 1] = self.slot_start[s] + self.slot_count[s]
-        ti.loop_config(serialize=_SERIAL)
-        for s in range(_HASH_SLOTS):
-            self.slot_fill[s] = self.slot_start[s]
-        ti.loop_config(serialize=_SERIAL)
-        for f in range(n_faces):  # candidates are ranked by (distance, face id): the fill order does not matter
-            lo, hi = self._face_cells(f, cell, reach)
-            for c in ti.grouped(ti.ndrange((lo[0], hi[0] + 1), (lo[1], hi[1] + 1), (lo[2], hi[2] + 1))):
-                self.hashed_faces[ti.atomic_add(self.slot_fill[_cell_hash(c)], 1)] = f
+                active = self.active[t[0]] | self.active[t[1]] | self.active[t[2]]
+                face_travel = (self.travel[t[0]] + self.travel[t[1]] + self.travel[t[2]]) / 3.0
+                face_grow = ti.max(self.grow[t[0]], self.grow[t[1]], self.grow[t[2]])
+                lo_x, hi_x = ti.min(a, b, c), ti.max(a, b, c)
+                for m in ti.static(range(3)):
+                    end = self.x[t[m]] + self.travel[t[m]]
+                    lo_x, hi_x = ti.min(lo_x, end), ti.max(hi_x, end)
+                # grown by the reach, and by how far the projection may lie outside the face (bary >= -0.05)
+                grown = ti.max(thickness + face_grow, 1.5 * thickness) + 0.05 * (hi_x - lo_x).max()
+                lo_x -= grown
+                hi_x += grown
+                lo, hi = ti.floor(lo_x / cell, ti.i32), ti.floor(hi_x / cell, ti.i32)
+                for qx in range(lo[0], hi[0] + 1):  # plain nested loops: an ndrange divides per cell
+                    for qy in range(lo[1], hi[1] + 1):
+                        for qz in range(lo[2], hi[2] + 1):
+                            q = ti.Vector([qx, qy, qz])
+                            s = _cell_hash(q, slots)
+                            end = self.slot_start[s + 1] if active else self.slot_start[s] + self.slot_active[s]
+                            for e in range(self.slot_start[s], end):
+                                box, w = self.hashed_x[e], self.hashed_travel[e]
+                                p, g = ti.Vector([box[0], box[1], box[2]]), box[3]
+                                p_lo, p_hi = ti.min(p, p + w) - g, ti.max(p, p + w) + g
+                                if (p_hi >= lo_x).all() and (p_lo <= hi_x).all():
+                                    if (ti.max(ti.floor(p_lo / cell, ti.i32), lo) == q).all():
+                                        reach = ti.min(ti.max(thickness + g + face_grow, 1.5 * thickness), max_reach)
+                                        self._test_pair(self.hashed[e], f, p - a, p + w - a - face_travel, reach,
+                                                        max_reach, normal, e0, e1, d00, d01, d11, inv)  # fmt: skip
         ti.loop_config(serialize=_SERIAL)
         for i in range(n):
             count = 0
-            s = _cell_hash(ti.floor(self.x[i] / cell, ti.i32))
-            for q in range(self.slot_start[s], self.slot_start[s + 1]):
-                f = self.hashed_faces[q]
-                d = self.x[i] - self.face_a[f]
-                signed = d.dot(self.face_normal[f])
-                basis = self.face_basis[f]
-                if ti.abs(signed) < reach and basis[3] != 0.0:
-                    d20, d21 = d.dot(self.face_e0[f]), d.dot(self.face_e1[f])
-                    v = (basis[2] * d20 - basis[1] * d21) * basis[3]
-                    w = (basis[0] * d21 - basis[1] * d20) * basis[3]
+            if self.active[i] == 0:  # still: keep the faces that are still too
+                for k in range(self.n_previous[i]):
+                    f = self.previous[i, k]
                     t = self.face[f]
-                    if ti.min(v, w, 1.0 - v - w) >= -0.05 and t[0] != i and t[1] != i and t[2] != i:
-                        if not self._rest_neighbours(i, t):
-                            # A pair already in contact keeps its side, so a vertex that sank into a face
-                            # is pushed back out rather than locked in on the wrong side.
-                            side = 1.0 if signed >= 0 else -1.0
-                            for k in range(self.n_previous[i]):
-                                if self.previous[i, k] == f:
-                                    side = self.previous_side[i, k]
-                            count = self._insert_candidate(i, count, f, ti.abs(signed), side)
+                    if self.active[t[0]] + self.active[t[1]] + self.active[t[2]] == 0:
+                        count = self._insert_candidate(i, count, f, self.previous_distance[i, k],
+                                                       self.previous_side[i, k])  # fmt: skip
+            for k in range(ti.min(self.n_raw[i], _RAW_PER_VERTEX)):
+                f, signed = self.raw_face[i, k], self.raw_signed[i, k]
+                if not self._rest_neighbours(i, self.face[f]):
+                    # A pair already in contact keeps its side, so a vertex that sank into a face
+                    # is pushed back out rather than locked in on the wrong side.
+                    side = 1.0 if signed >= 0 else -1.0
+                    for m in range(self.n_previous[i]):
+                        if self.previous[i, m] == f:
+                            side = self.previous_side[i, m]
+                    count = self._insert_candidate(i, count, f, ti.abs(signed), side)
             self.n_candidates[i] = count
+
+    @ti.func
+    def _test_pair(self, i, f, d, d_next, reach, max_reach, normal, e0, e1, d00, d01, d11, inv):
+        """Record face f for vertex i if within ``reach`` of its plane now or at the next search, or crossing it
+        in between (``d``, ``d_next``: from the face's first corner), with its projection inside the face."""
+        signed, signed_next = d.dot(normal), d_next.dot(normal)
+        if (ti.min(ti.abs(signed), ti.abs(signed_next)) < reach or signed * signed_next <= 0.0) and ti.abs(
+            signed
+        ) < max_reach:
+            t = self.face[f]
+            if (self._inside(d, e0, e1, d00, d01, d11, inv) or self._inside(d_next, e0, e1, d00, d01, d11, inv)) and (
+                t[0] != i and t[1] != i and t[2] != i
+            ):
+                k = ti.atomic_add(self.n_raw[i], 1)
+                if k < _RAW_PER_VERTEX:
+                    self.raw_face[i, k] = f
+                    self.raw_signed[i, k] = signed
+
+    @ti.func
+    def _inside(self, d, e0, e1, d00, d01, d11, inv) -> ti.i32:
+        d20, d21 = d.dot(e0), d.dot(e1)
+        v = (d11 * d20 - d01 * d21) * inv
+        w = (d00 * d21 - d01 * d20) * inv
+        return ti.min(v, w, 1.0 - v - w) >= -0.05
 
     @ti.func
     def _rest_neighbours(self, i, t):
@@ -307,12 +441,10 @@ class ClothSolver:
         return near
 
     @ti.func
-    def _face_cells(self, f, cell, reach):
-        t = self.face[f]
-        a, b, c = self.x[t[0]], self.x[t[1]], self.x[t[2]]
-        lo = ti.floor((ti.min(a, b, c) - reach) / cell, ti.i32)
-        hi = ti.floor((ti.max(a, b, c) + reach) / cell, ti.i32)
-        return lo, ti.min(hi, lo + 2)  # faces are smaller than two cells (see the caller's cell size)
+    def _swept_cells(self, i, cell):
+        """The cell range of the box around vertex i's path until the next search."""
+        p, w, g = self.x[i], self.travel[i], self.grow[i]
+        return ti.floor((ti.min(p, p + w) - g) / cell, ti.i32), ti.floor((ti.max(p, p + w) + g) / cell, ti.i32)
 
     @ti.func
     def _insert_candidate(self, i, count, f, dist, side):
