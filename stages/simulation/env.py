@@ -189,28 +189,17 @@ class ClothEnv:
         cfg, m = self.config, self.material
         dt = cfg.control_dt_s / cfg.substeps
         damping = float(np.exp(-m.damping_per_s * dt))
-        n = self.solver.n_vertices
         edge = self._topology(self.garment).max_edge_m
         for _ in range(steps):
             # Search as often as the motion needs: about once per half thickness of the fastest free vertex's
             # travel in the last step, at most `collision_detections` times per step.
             searches = int(np.clip(np.ceil(self._last_motion_m / (0.5 * m.thickness_m)), 1, cfg.collision_detections))
-            detect_every = max(1, cfg.substeps // searches)
-            travel = [ends[g] - starts[g] for g in GRIPPERS]
-            self.solver.begin_step(n, *travel)
-            for s in range(cfg.substeps):
-                if cfg.self_collision and s % detect_every == 0:
-                    # Candidates must cover how cloth moves until the next search: each vertex is expected to
-                    # travel as in the last step.
-                    self.solver.find_candidates(edge, m.thickness_m, detect_every / cfg.substeps,
-                                                _STILL * m.thickness_m)
-                u = (s + 1) / cfg.substeps
-                left = starts["left"] + u * (ends["left"] - starts["left"])
-                right = starts["right"] + u * (ends["right"] - starts["right"])
-                self.solver.substep(n, dt, damping, cfg.gravity_m_s2, left, right, m.thickness_m,
-                                    int(cfg.self_collision), m.friction_static, m.friction_dynamic)  # fmt: skip
+            self._last_motion_m = self.solver.step(
+                (starts["left"], starts["right"]), (ends["left"], ends["right"]), dt, cfg.substeps, searches, damping,
+                cfg.gravity_m_s2, m.thickness_m, cfg.self_collision, m.friction_static, m.friction_dynamic, edge,
+                _STILL * m.thickness_m,
+            )
             self.time_s += cfg.control_dt_s
-            self._last_motion_m = self.solver.end_step(n)
 
     def _settle(self, steps: int) -> None:
         still = {g: self.grippers[g].position.copy() for g in GRIPPERS}

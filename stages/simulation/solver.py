@@ -157,10 +157,86 @@ class ClothSolver:
         for i in range(n):
             self.w[i] = self.inv_mass[i] if self.grasped_by[i] < 0 else 0.0
 
-    # ---- one substep ---------------------------------------------------------------------------------------
+    # ---- one control step ----------------------------------------------------------------------------------
+    def step(self, starts: tuple[np.ndarray, np.ndarray], ends: tuple[np.ndarray, np.ndarray], dt: float,
+             substeps: int, searches: int, damping_factor: float, gravity: float, thickness: float,
+             self_collision: bool, mu_static: float, mu_dynamic: float, cell: float, still: float,
+             max_reach: float = 0.03) -> float:  # fmt: skip
+        """``substeps`` substeps while the grippers move from ``starts`` to ``ends`` (left, right), with
+        ``searches`` collision candidate searches spread over them; returns the largest travel of a free vertex.
+
+        Candidates: see :meth:`_find_candidates`; ``cell`` at least a face's size, vertices that may have moved
+        less than ``still`` since they were last active keep their pairs with faces that are still too. On the
+        CPU the whole step is one kernel launch (a launch costs about as much as a substep's work).
+        """
+        every = max(1, substeps // searches)
+        cell = max(cell, 0.5 * max_reach)  # a vertex's box is at most two cells wide: it spans at most 3 per axis
+        slots = min(_HASH_SLOTS, 1 << max(1, 2 * self.n_vertices - 1).bit_length())  # a power of two >= 2n
+        args = (self.n_vertices, self.n_faces, dt, substeps, every, damping_factor, gravity, *starts, *ends,
+                thickness, int(self_collision), mu_static, mu_dynamic, cell, still, max_reach, slots)  # fmt: skip
+        if _SERIAL:
+            return self._step_serial(*args)
+        return self._step_parallel(*args)
+
     @ti.kernel
-    def substep(self, n: ti.i32, dt: ti.f32, damping_factor: ti.f32, gravity: ti.f32, left: vec3, right: vec3,
-                thickness: ti.f32, self_collision: ti.i32, mu_static: ti.f32, mu_dynamic: ti.f32):  # fmt: skip
+    def _step_serial(self, n: ti.i32, n_faces: ti.i32, dt: ti.f32, substeps: ti.i32, every: ti.i32,
+                     damping_factor: ti.f32, gravity: ti.f32, left0: vec3, right0: vec3, left1: vec3, right1: vec3,
+                     thickness: ti.f32, self_collision: ti.i32, mu_static: ti.f32, mu_dynamic: ti.f32, cell: ti.f32,
+                     still: ti.f32, max_reach: ti.f32, slots: ti.i32) -> ti.f32:  # fmt: skip
+        self._begin_step(n, left1 - left0, right1 - right0)
+        ti.loop_config(serialize=True)
+        for s in range(substeps):
+            if self_collision != 0 and s % every == 0:
+                if self._mark_active(n, every / substeps, still, 0.5 * max_reach, 0.25 * max_reach) > 0:
+                    self._find_candidates(n, n_faces, cell, thickness, max_reach, slots)
+            u = (s + 1) / substeps
+            self._substep(n, dt, damping_factor, gravity, left0 + u * (left1 - left0), right0 + u * (right1 - right0),
+                          thickness, self_collision, mu_static, mu_dynamic)  # fmt: skip
+        largest = self._end_step(n)
+        return largest
+
+    def _step_parallel(self, n, n_faces, dt, substeps, every, damping_factor, gravity, left0, right0, left1, right1,
+                       thickness, self_collision, mu_static, mu_dynamic, cell, still, max_reach, slots) -> float:  # fmt: skip
+        """The same as :meth:`_step_serial`, one kernel per phase so that each phase's loops run in parallel."""
+        self._begin_step_kernel(n, left1 - left0, right1 - right0)
+        for s in range(substeps):
+            if self_collision and s % every == 0:
+                if self._mark_active_kernel(n, every / substeps, still, 0.5 * max_reach, 0.25 * max_reach) > 0:
+                    self._find_candidates_kernel(n, n_faces, cell, thickness, max_reach, slots)
+            u = (s + 1) / substeps
+            self._substep_kernel(n, dt, damping_factor, gravity, left0 + u * (left1 - left0),
+                                 right0 + u * (right1 - right0), thickness, self_collision, mu_static, mu_dynamic)  # fmt: skip
+        return self._end_step_kernel(n)
+
+    @ti.kernel
+    def _begin_step_kernel(self, n: ti.i32, left_travel: vec3, right_travel: vec3):
+        self._begin_step(n, left_travel, right_travel)
+
+    @ti.kernel
+    def _mark_active_kernel(self, n: ti.i32, fraction: ti.f32, still: ti.f32, max_travel: ti.f32,
+                            max_grow: ti.f32) -> ti.i32:  # fmt: skip
+        active = self._mark_active(n, fraction, still, max_travel, max_grow)
+        return active
+
+    @ti.kernel
+    def _find_candidates_kernel(self, n: ti.i32, n_faces: ti.i32, cell: ti.f32, thickness: ti.f32,
+                                max_reach: ti.f32, slots: ti.i32):  # fmt: skip
+        self._find_candidates(n, n_faces, cell, thickness, max_reach, slots)
+
+    @ti.kernel
+    def _substep_kernel(self, n: ti.i32, dt: ti.f32, damping_factor: ti.f32, gravity: ti.f32, left: vec3,
+                        right: vec3, thickness: ti.f32, self_collision: ti.i32, mu_static: ti.f32,
+                        mu_dynamic: ti.f32):  # fmt: skip
+        self._substep(n, dt, damping_factor, gravity, left, right, thickness, self_collision, mu_static, mu_dynamic)
+
+    @ti.kernel
+    def _end_step_kernel(self, n: ti.i32) -> ti.f32:
+        largest = self._end_step(n)
+        return largest
+
+    # ---- one substep ---------------------------------------------------------------------------------------
+    @ti.func
+    def _substep(self, n, dt, damping_factor, gravity, left, right, thickness, self_collision, mu_static, mu_dynamic):
         ti.loop_config(serialize=_SERIAL)
         for i in range(n):  # predict
             self.x_prev[i] = self.x[i]
@@ -215,6 +291,7 @@ class ClothSolver:
                                 for m in ti.static(range(3)):
                                     self.dx[f[m]] -= bary[m] * self.w[f[m]] * push
                                     self.contacts[f[m]] += bary[m]
+            ti.loop_config(serialize=_SERIAL)
             for i in range(n):  # average overlapping contacts (Jacobi) so that they do not overshoot
                 self.x[i] += self.dx[i] / ti.max(1.0, self.contacts[i])
 
@@ -240,8 +317,8 @@ class ClothSolver:
         self.motion.fill(0.0)
         self.uncertain.fill(travel_m)
 
-    @ti.kernel
-    def begin_step(self, n: ti.i32, left_travel: vec3, right_travel: vec3):
+    @ti.func
+    def _begin_step(self, n, left_travel, right_travel):
         """Record where the step starts; a held vertex will move as its gripper does this step."""
         ti.loop_config(serialize=_SERIAL)
         for i in range(n):
@@ -251,8 +328,8 @@ class ClothSolver:
                 self.motion[i] = left_travel if g == 0 else right_travel
                 self.uncertain[i] = 0.5 * self.motion[i].norm()
 
-    @ti.kernel
-    def end_step(self, n: ti.i32) -> ti.f32:
+    @ti.func
+    def _end_step(self, n):
         """Each vertex's travel over the step (the next step's estimate); returns the largest of the free ones."""
         largest = 0.0
         ti.loop_config(serialize=_SERIAL)
@@ -264,23 +341,8 @@ class ClothSolver:
                 ti.atomic_max(largest, moved.norm())
         return largest
 
-    def find_candidates(self, cell: float, thickness: float, fraction: float, still_m: float,
-                        max_reach: float = 0.03) -> None:  # fmt: skip
-        """Update the collision candidates (see :meth:`_find_candidates`) for the next ``fraction`` of a step;
-        ``cell`` at least a face's size.
-
-        A vertex is active when it may have moved more than ``still_m`` since it was last active, counting its
-        expected travel until the next search. Pairs of a vertex and a face that are both still keep their result
-        from the last search; when nothing is active, nothing is done.
-        """
-        if self._mark_active(self.n_vertices, fraction, still_m, 0.5 * max_reach, 0.25 * max_reach) == 0:
-            return
-        cell = max(cell, 0.5 * max_reach)  # a vertex's box is at most two cells wide: it spans at most 3 per axis
-        slots = min(_HASH_SLOTS, 1 << max(1, 2 * self.n_vertices - 1).bit_length())  # a power of two >= 2n
-        self._find_candidates(self.n_vertices, self.n_faces, cell, thickness, max_reach, slots)
-
-    @ti.kernel
-    def _mark_active(self, n: ti.i32, fraction: ti.f32, still: ti.f32, max_travel: ti.f32, max_grow: ti.f32) -> ti.i32:
+    @ti.func
+    def _mark_active(self, n, fraction, still, max_travel, max_grow):
         active = 0
         ti.loop_config(serialize=_SERIAL)
         for i in range(n):
@@ -297,9 +359,8 @@ class ClothSolver:
                 active += 1
         return active
 
-    @ti.kernel
-    def _find_candidates(self, n: ti.i32, n_faces: ti.i32, cell: ti.f32, thickness: ti.f32, max_reach: ti.f32,
-                         slots: ti.i32):  # fmt: skip
+    @ti.func
+    def _find_candidates(self, n, n_faces, cell, thickness, max_reach, slots):
         """Faces near each vertex (projection inside the face), its rest-pose neighbours excluded.
 
         Until the next search a vertex is expected to travel as far as in the last step (scaled to the
