@@ -369,7 +369,7 @@ class ClothSolver:
         crosses the plane in between: reach is the thickness plus both uncertainties, at least 1.5 thicknesses;
         pairs farther than ``max_reach`` now are left out. Co-moving cloth thus needs no more reach than still
         cloth. Vertices are hashed by the box of their path, the active ones first in each cell; each face visits
-        the cells of its path's box grown by its reach (a still face: only the active vertices there), and a pair
+        the cells of its path's box grown by its reach along its normal (a still face: only the active vertices there), and a pair
         of overlapping boxes is tested in one cell only, the one holding the overlap's lowest corner. A still
         vertex keeps its candidates among still faces.
         """
@@ -425,8 +425,11 @@ class ClothSolver:
                 for m in ti.static(range(3)):
                     end = self.x[t[m]] + self.travel[t[m]]
                     lo_x, hi_x = ti.min(lo_x, end), ti.max(hi_x, end)
-                # grown by the reach, and by how far the projection may lie outside the face (bary >= -0.05)
-                grown = ti.max(thickness + face_grow, 1.5 * thickness) + 0.05 * (hi_x - lo_x).max()
+                # The points within reach of the face's plane whose projection lies inside it (bary >= -0.05: the
+                # face scaled by 1.15 about its centre, whose box is at most 10 % of the face's size larger) form a
+                # prism: its box is that box grown by the reach times the normal's components.
+                slack = 0.1 * (ti.max(a, b, c) - ti.min(a, b, c)).max()
+                grown = ti.max(thickness + face_grow, 1.5 * thickness) * ti.abs(normal) + slack
                 lo_x -= grown
                 hi_x += grown
                 lo, hi = ti.floor(lo_x / cell, ti.i32), ti.floor(hi_x / cell, ti.i32)
