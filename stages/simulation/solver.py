@@ -77,8 +77,8 @@ class ClothSolver:
         self.slot_start = ti.field(ti.i32, _HASH_SLOTS + 1)
         self.slot_fill = ti.field(ti.i32, _HASH_SLOTS)
         self.hashed = ti.field(ti.i32, V * _CELLS_PER_VERTEX)  # vertex ids by cell
-        self.hashed_x = ti.Vector.field(4, ti.f32, V * _CELLS_PER_VERTEX)  # their position and uncertainty
-        self.hashed_travel = ti.Vector.field(3, ti.f32, V * _CELLS_PER_VERTEX)
+        self.hashed_lo = ti.Vector.field(3, ti.f32, V * _CELLS_PER_VERTEX)  # their path's box
+        self.hashed_hi = ti.Vector.field(3, ti.f32, V * _CELLS_PER_VERTEX)
         self.x_step = ti.Vector.field(3, ti.f32, V)  # positions at the start of the control step
         self.motion = ti.Vector.field(3, ti.f32, V)  # travel in the last control step (the estimate for this one)
         self.uncertain = ti.field(ti.f32, V)  # how far it may be off, at least half its length
@@ -387,7 +387,8 @@ class ClothSolver:
             self.slot_active[s] = 0
         ti.loop_config(serialize=_SERIAL)
         for i in range(n):
-            lo, hi = self._swept_cells(i, cell)
+            box_lo, box_hi = self._path_box(i)
+            lo, hi = ti.floor(box_lo / cell, ti.i32), ti.floor(box_hi / cell, ti.i32)
             for qx, qy, qz in ti.ndrange((lo[0], hi[0] + 1), (lo[1], hi[1] + 1), (lo[2], hi[2] + 1)):
                 s = _cell_hash(ti.Vector([qx, qy, qz]), slots)
                 ti.atomic_add(self.slot_count[s], 1)
@@ -400,12 +401,11 @@ class ClothSolver:
             ti.loop_config(serialize=_SERIAL)
             for i in range(n):
                 if self.active[i] == active:
-                    lo, hi = self._swept_cells(i, cell)
+                    box_lo, box_hi = self._path_box(i)
+                    lo, hi = ti.floor(box_lo / cell, ti.i32), ti.floor(box_hi / cell, ti.i32)
                     for qx, qy, qz in ti.ndrange((lo[0], hi[0] + 1), (lo[1], hi[1] + 1), (lo[2], hi[2] + 1)):
                         e = ti.atomic_add(self.slot_fill[_cell_hash(ti.Vector([qx, qy, qz]), slots)], 1)
-                        self.hashed[e] = i
-                        self.hashed_x[e] = ti.Vector([self.x[i][0], self.x[i][1], self.x[i][2], self.grow[i]])
-                        self.hashed_travel[e] = self.travel[i]
+                        self.hashed[e], self.hashed_lo[e], self.hashed_hi[e] = i, box_lo, box_hi
         ti.loop_config(serialize=_SERIAL)
         for f in range(n_faces):
             t = self.face[f]
@@ -440,14 +440,14 @@ class ClothSolver:
                             s = _cell_hash(q, slots)
                             end = self.slot_start[s + 1] if active else self.slot_start[s] + self.slot_active[s]
                             for e in range(self.slot_start[s], end):
-                                box, w = self.hashed_x[e], self.hashed_travel[e]
-                                p, g = ti.Vector([box[0], box[1], box[2]]), box[3]
-                                p_lo, p_hi = ti.min(p, p + w) - g, ti.max(p, p + w) + g
-                                if (p_hi >= lo_x).all() and (p_lo <= hi_x).all():
+                                p_lo = self.hashed_lo[e]
+                                if (self.hashed_hi[e] >= lo_x).all() and (p_lo <= hi_x).all():
                                     if (ti.max(ti.floor(p_lo / cell, ti.i32), lo) == q).all():
+                                        i = self.hashed[e]
+                                        p, w, g = self.x[i], self.travel[i], self.grow[i]
                                         reach = ti.min(ti.max(thickness + g + face_grow, 1.5 * thickness), max_reach)
-                                        self._test_pair(self.hashed[e], f, p - a, p + w - a - face_travel, reach,
-                                                        max_reach, normal, e0, e1, d00, d01, d11, inv)  # fmt: skip
+                                        self._test_pair(i, f, p - a, p + w - a - face_travel, reach, max_reach, normal,
+                                                        e0, e1, d00, d01, d11, inv)  # fmt: skip
         ti.loop_config(serialize=_SERIAL)
         for i in range(n):
             count = 0
@@ -505,10 +505,10 @@ class ClothSolver:
         return near
 
     @ti.func
-    def _swept_cells(self, i, cell):
-        """The cell range of the box around vertex i's path until the next search."""
+    def _path_box(self, i):
+        """The box around vertex i's path until the next search."""
         p, w, g = self.x[i], self.travel[i], self.grow[i]
-        return ti.floor((ti.min(p, p + w) - g) / cell, ti.i32), ti.floor((ti.max(p, p + w) + g) / cell, ti.i32)
+        return ti.min(p, p + w) - g, ti.max(p, p + w) + g
 
     @ti.func
     def _insert_candidate(self, i, count, f, dist, side):
