@@ -2,8 +2,9 @@
 
 Per substep: predict (gravity, damping; grasped vertices follow their gripper) -> distance constraints
 (stretch/shear on edges, distance-2 bending), Gauss-Seidel by colour -> vertex-triangle self-collision against
-candidates from a spatial hash, searched as often as the motion needs (rest-pose neighbours filtered out) ->
-table contact with static/dynamic friction -> velocities from positions.
+candidates from a spatial hash of vertices, searched as often as the motion needs (rest-pose neighbours filtered
+out) -> table contact with static/dynamic friction -> velocities from positions. On the CPU a control step (its
+substeps and searches) is one kernel launch.
 
 On the CPU all loops run serially: on this 2-core CPU a Taichi parallel loop costs about 50 us to start, more than the
 work of a colour or of a pass over a few thousand vertices, and even the neighbour search measured faster
