@@ -22,6 +22,7 @@ from .topology import ClothTopology, build_topology
 
 
 _UNKNOWN_MOTION_M = 0.05  # assumed cloth travel per step before the first step has been measured
+_STILL = 0.1  # a vertex that moved less than this many thicknesses since its last collision search is still
 
 
 class SimConfig(BaseModel):
@@ -111,6 +112,7 @@ class ClothEnv:
                          m.bend_compliance_m_per_n)  # fmt: skip
         self.time_s = 0.0
         self._last_motion_m = _UNKNOWN_MOTION_M
+        self.solver.assume_motion(1.5 * _UNKNOWN_MOTION_M)
         for g in self.grippers.values():
             g.closed, g.grasped = False, np.zeros(0, dtype=np.int64)
             g.position = np.array(HOME_M)
@@ -187,32 +189,17 @@ class ClothEnv:
         cfg, m = self.config, self.material
         dt = cfg.control_dt_s / cfg.substeps
         damping = float(np.exp(-m.damping_per_s * dt))
-        n = self.solver.n_vertices
         edge = self._topology(self.garment).max_edge_m
         for _ in range(steps):
             # Search as often as the motion needs: about once per half thickness of the fastest free vertex's
             # travel in the last step, at most `collision_detections` times per step.
             searches = int(np.clip(np.ceil(self._last_motion_m / (0.5 * m.thickness_m)), 1, cfg.collision_detections))
-            detect_every = max(1, cfg.substeps // searches)
-            before = self.solver.positions() if cfg.self_collision else None
-            for s in range(cfg.substeps):
-                if cfg.self_collision and s % detect_every == 0:
-                    # Candidates must cover how far cloth moves until the next search: from the last step's
-                    # largest free motion.
-                    motion = self._last_motion_m * detect_every / cfg.substeps
-                    reach = float(np.clip(m.thickness_m + 1.5 * motion, 1.5 * m.thickness_m, 0.03))
-                    self.solver.find_candidates(n, self.solver.n_faces, reach + 0.5 * edge, reach)
-                u = (s + 1) / cfg.substeps
-                left = starts["left"] + u * (ends["left"] - starts["left"])
-                right = starts["right"] + u * (ends["right"] - starts["right"])
-                self.solver.substep(n, dt, damping, cfg.gravity_m_s2, left, right, m.thickness_m,
-                                    int(cfg.self_collision), m.friction_static, m.friction_dynamic)  # fmt: skip
+            self._last_motion_m = self.solver.step(
+                (starts["left"], starts["right"]), (ends["left"], ends["right"]), dt, cfg.substeps, searches, damping,
+                cfg.gravity_m_s2, m.thickness_m, cfg.self_collision, m.friction_static, m.friction_dynamic, edge,
+                _STILL * m.thickness_m,
+            )
             self.time_s += cfg.control_dt_s
-            if before is not None:
-                moved = np.linalg.norm(self.solver.positions() - before, axis=1)
-                for g in self.grippers.values():
-                    moved[g.grasped] = 0.0  # held vertices move with the gripper, not into other cloth
-                self._last_motion_m = float(moved.max()) if len(moved) else 0.0
 
     def _settle(self, steps: int) -> None:
         still = {g: self.grippers[g].position.copy() for g in GRIPPERS}
