@@ -22,7 +22,7 @@ from stages.simulation.env import ClothEnv, Observation, ResetOptions, SimConfig
 from .expert import FoldingExpert, NoiseConfig, miss_offsets, waypoint_action
 from .metric import FoldMetricConfig, aligned_distance
 from .monitor import GraspMonitor, MonitorConfig
-from .plans import PARK_M, MotionConfig
+from .plans import PARK_M, MotionConfig, point_of
 
 Mode = Literal["perfect", "noised"]
 CORRECT, BAD, UNNOTICED, RECOVERY, RESUMED = 1, 2, 3, 4, 5
@@ -170,7 +170,7 @@ def _sides(expert: FoldingExpert, obs: Observation) -> list[str]:
     picks = expert.moves[expert.move_index].picks
     if len(picks) == 2:
         return ["left", "right"]
-    return ["left" if obs.keypoints[picks[0]][0] <= 0 else "right"]
+    return ["left" if point_of(obs.keypoints, picks[0])[0] <= 0 else "right"]
 
 
 def _release(execute, obs: Observation, motion: MotionConfig) -> Observation:

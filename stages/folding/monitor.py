@@ -8,6 +8,8 @@ import numpy as np
 
 from stages.simulation.env import Observation
 
+from .plans import point_of
+
 
 @dataclass(frozen=True)
 class MonitorConfig:
@@ -46,7 +48,7 @@ class GraspMonitor:
             if not gripper.closed:
                 failed.append(g)
             elif gripper.position[2] - pick[2] >= self.config.rise_m:
-                gap = float(np.linalg.norm(obs.keypoints[keypoint] - gripper.position))
+                gap = float(np.linalg.norm(point_of(obs.keypoints, keypoint) - gripper.position))
                 (good if gap <= self.config.follow_m else failed).append(g)
             else:
                 continue

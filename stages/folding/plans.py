@@ -24,6 +24,12 @@ from stages.simulation.grippers import HOME_M
 
 Gripper = Literal["left", "right"]
 PARK_M = np.array(HOME_M)
+MIDPOINT = "|"  # "a|b" names the point halfway between keypoints a and b (e.g. the middle of a cuff)
+
+
+def point_of(keypoints: Mapping[str, np.ndarray], name: str) -> np.ndarray:
+    """The position of keypoint ``name``, or of the midpoint ``a|b``."""
+    return np.mean([np.asarray(keypoints[k], float) for k in name.split(MIDPOINT)], axis=0)
 
 
 @dataclass(frozen=True)
@@ -64,7 +70,7 @@ def needed(move: Move, keypoints: Mapping[str, np.ndarray], layout: Mapping[str,
     """False for an aligning drag whose keypoints already lie within ``skip_within_m`` of their places."""
     if move.skip_within_m is None:
         return True
-    gaps = [np.linalg.norm(np.asarray(keypoints[k])[:2] - layout[k]) for k in move.picks]
+    gaps = [np.linalg.norm(point_of(keypoints, k)[:2] - point_of(layout, k)) for k in move.picks]
     return max(gaps) > move.skip_within_m
 
 
@@ -79,8 +85,9 @@ _LEFT_TO_RIGHT = Move(
 
 
 def _sleeves(max_past_m: float) -> Move:
+    """Each cuff, grasped at its middle, laid over the body across the side line (armpit to waist)."""
     return Move(
-        "fold sleeves in", ("sleeve_left_top", "sleeve_right_top"),
+        "fold sleeves in", ("sleeve_left_top|sleeve_left_bottom", "sleeve_right_top|sleeve_right_bottom"),
         (Reflect("armpit_left", "waist_left", max_past_m), Reflect("armpit_right", "waist_right", max_past_m)),
     )  # fmt: skip
 
@@ -210,7 +217,7 @@ def plan_move(
     """Waypoints for ``move`` from the current keypoints and gripper positions. Picks go to grippers by side
     (smaller x: left); an idle gripper parks. ``pick_offsets_m`` (gripper -> xyz) shifts grasp points: how the
     noised mode makes grasps miss."""
-    picks = [np.asarray(keypoints[k], float) for k in move.picks]
+    picks = [point_of(keypoints, k) for k in move.picks]
     if len(picks) == 2:
         order = (0, 1) if picks[0][0] <= picks[1][0] else (1, 0)
         assignment = {GRIPPERS[i]: move.picks[j] for i, j in enumerate(order)}
@@ -220,17 +227,17 @@ def plan_move(
     centre = np.mean([np.asarray(v, float) for v in keypoints.values()], axis=0)
     pick, place = {}, {}
     for g, name in assignment.items():
-        p = np.asarray(keypoints[name], float).copy()
+        p = point_of(keypoints, name)
         inward = (centre - p) * (1, 1, 0)
         inset = inward / max(np.linalg.norm(inward), 1e-9) * motion.inset_m
         target = target_of[name]
         if isinstance(target, At):
-            q = np.asarray(keypoints[target.keypoint], float).copy()
+            q = point_of(keypoints, target.keypoint)
         elif isinstance(target, Reflect):
-            a, b = np.asarray(keypoints[target.a]), np.asarray(keypoints[target.b])
+            a, b = point_of(keypoints, target.a), point_of(keypoints, target.b)
             q = _reflect(p, a, b, target.max_past_m, centre)
         else:
-            q = np.array([*layout[name], 0.0])
+            q = np.array([*point_of(layout, name), 0.0])
         offset = np.zeros(3) if pick_offsets_m is None else np.asarray(pick_offsets_m.get(g, np.zeros(3)))
         pick[g] = p + inset + offset * (1, 1, 0) + (0, 0, motion.grasp_depth_m)
         place[g] = (q + inset) * (1, 1, 0) + (0, 0, max(q[2], 0.0) + motion.place_m)

@@ -32,7 +32,8 @@ def test_every_strategy_uses_only_its_categorys_keypoints():
         category = {"tshirt_lr": "tshirt"}.get(name, name)
         names = set(DETECTOR_CHANNELS[Category(category)])
         for move in moves:
-            used = set(move.picks) | {getattr(t, a) for t in move.targets for a in ("keypoint", "a", "b") if hasattr(t, a)}
+            named = list(move.picks) + [getattr(t, a) for t in move.targets for a in ("keypoint", "a", "b") if hasattr(t, a)]
+            used = {k for name in named for k in name.split("|")}
             assert used <= names, (name, move.name, used - names)
     with pytest.raises(ValueError, match="unknown folding strategy 'origami'"):
         strategy_for("tshirt", "origami")
