@@ -203,9 +203,10 @@ def bench_demos(episodes: int = 4, workers: int = 2, width_px: int = 224, height
         request = DemoRequest(garments, episodes, DemoConfig(width_px=width_px, height_px=height_px), 0, workers)
         summary = generate_demonstrations(Path(tmp) / "dataset", request, store)
         valid = not validate_dataset(Path(tmp) / "dataset")
-    per_demo = summary.seconds / max(summary.attempted, 1)
+    per_demo = summary.seconds / max(summary.kept, 1)  # a demonstration is a kept (successful, rendered) episode
     return {
         "benchmark": "demos", "demos_per_day": 86400 / per_demo, "seconds_per_demo": per_demo,
+        "attempts_per_day": 86400 * summary.attempted / summary.seconds,
         "attempted": summary.attempted, "kept": summary.kept, "mean_length": float(np.mean(summary.lengths or [0])),
         "workers": workers, "image": f"{width_px}x{height_px}", "dataset_valid": valid,
         "note": "includes worker start-up (Taichi compile) and each garment's mesh_gt reference fold",

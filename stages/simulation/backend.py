@@ -5,7 +5,9 @@ Parallel workers must be started with the ``spawn`` method: forking a process af
 
 from __future__ import annotations
 
+import contextlib
 import os
+import sys
 from typing import Literal
 
 Backend = Literal["cpu", "cuda", "vulkan"]
@@ -26,7 +28,8 @@ def init_taichi(backend: Backend = "cpu", threads: int | None = None) -> str:
     kwargs = {"offline_cache": True, "random_seed": 0, "log_level": ti.WARN}
     if backend == "cpu":
         kwargs["cpu_max_num_threads"] = threads or os.cpu_count() or 1
-    ti.init(arch=arch, **kwargs)
+    with contextlib.redirect_stdout(sys.stderr):  # "[Taichi] Starting on arch=..." is not program output
+        ti.init(arch=arch, **kwargs)
     _state["backend"] = backend
     return backend
 
