@@ -215,8 +215,13 @@ def cmd_sim(args: argparse.Namespace) -> int:
     from stages.simulation.env import ClothEnv, SimConfig
     from stages.simulation.recording import record, write_recording
 
+    texture = None
     if args.garment:
         garment = load_garment(args.garment)
+        if (Path(args.garment) / "texture.png").exists():  # a textured garment from `foldnet garments`
+            from stages.texturing.export import load_texture
+
+            texture = load_texture(args.garment)
     else:
         try:
             template = load_template(_template_path(args.template))
@@ -225,7 +230,7 @@ def cmd_sim(args: argparse.Namespace) -> int:
         garment = synthesize_mesh(template, garment_seed(args.seed, 0))
     env = ClothEnv(SimConfig(self_collision=not args.no_self_collision))
     recording = record(env, garment, args.motion, args.seed, steps=args.steps)
-    files = write_recording(recording, garment, Path(args.out))
+    files = write_recording(recording, garment, Path(args.out), texture=texture)
     print(f"{args.motion} of {garment.template}: {len(recording.times_s)} frames, {recording.times_s[-1]:.2f} s")
     for path in files:
         print(f"  {path}")

@@ -89,6 +89,9 @@ def test_sim_command_writes_frames_and_pictures(tmp_path):
     assert frames["positions"].shape[0] == 6 and np.isfinite(frames["positions"]).all()
     assert json.loads((out / "info.json").read_text())["motion"] == "drop"
     assert (out / "strip.png").read_bytes().startswith(b"\x89PNG")
+    from stages.datasets import probe_video
+
+    assert probe_video(out / "video.mp4").frames == frames["positions"].shape[0]
 
 
 def test_garments_command_without_dagster(tmp_path, capsys):

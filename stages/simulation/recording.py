@@ -56,8 +56,12 @@ def record(env: ClothEnv, garment: GarmentMesh, motion: Motion, seed: int, steps
     )
 
 
-def write_recording(recording: Recording, garment: GarmentMesh, out: Path, pictures: int = 6) -> list[Path]:
-    """``frames.npz`` (positions per frame, faces, times), ``strip.png`` (frames side by side), ``info.json``."""
+def write_recording(
+    recording: Recording, garment: GarmentMesh, out: Path, pictures: int = 6, texture: Image.Image | None = None,
+    video_size: tuple[int, int] = (480, 360),
+) -> list[Path]:  # fmt: skip
+    """``frames.npz`` (positions per frame, faces, times), ``strip.png`` (frames side by side), ``video.mp4``
+    (the head camera through the renderer, at the simulation's own frame rate) and ``info.json``."""
     out.mkdir(parents=True, exist_ok=True)
     np.savez_compressed(out / "frames.npz", positions=recording.positions, faces=garment.faces,
                         times_s=recording.times_s, grippers=recording.grippers)  # fmt: skip
@@ -73,4 +77,19 @@ def write_recording(recording: Recording, garment: GarmentMesh, out: Path, pictu
     info = {"motion": recording.motion, "frames": len(recording.times_s), "simulated_s": float(recording.times_s[-1]),
             "template": garment.template, "vertices": int(garment.vertices.shape[0])}  # fmt: skip
     (out / "info.json").write_text(json.dumps(info, indent=1))
-    return [out / "frames.npz", out / "strip.png", out / "info.json"]
+    _write_video(recording, garment, out / "video.mp4", texture, video_size)
+    return [out / "frames.npz", out / "strip.png", out / "video.mp4", out / "info.json"]
+
+
+def _write_video(recording: Recording, garment: GarmentMesh, path: Path, texture, size: tuple[int, int]) -> None:
+    from stages.datasets import encode_video
+    from stages.rendering import GripperPose, Renderer, head_camera
+
+    fps = round(1.0 / float(np.median(np.diff(recording.times_s)))) if len(recording.times_s) > 1 else 20
+    with Renderer(head_camera(*size)) as renderer:
+        renderer.set_garment(garment, texture)
+        frames = [
+            renderer.render(x, [GripperPose(tuple(g)) for g in tips], depth=False, mask=False).rgb
+            for x, tips in zip(recording.positions, recording.grippers)
+        ]
+    encode_video(np.stack(frames), path, fps)
