@@ -10,10 +10,11 @@ from scipy.spatial.transform import Rotation
 
 @dataclass(frozen=True)
 class FoldMetricConfig:
-    #: success when the mean vertex distance to mesh_gt after rigid alignment is below this (metres). Provisional,
-    #: from 8 t-shirt folds on this simulator: scripted folds from randomized starts scored 0.010-0.123 (median
-    #: 0.07), the same starts folded without the last move 0.11-0.18 (see the README's calibration notes)
-    threshold_m: float = 0.08
+    #: success when the mean vertex distance to mesh_gt after rigid alignment is below this (metres). Calibrated on
+    #: this simulator (6 randomized starts per template): the same starts folded without the strategy's last move
+    #: scored 0.102-0.248, so 0.10 rejects every incomplete fold; complete scripted folds scored 0.007-0.19 (the
+    #: README's Performance section has the distributions)
+    threshold_m: float = 0.10
 
     def __post_init__(self) -> None:
         if self.threshold_m <= 0:
