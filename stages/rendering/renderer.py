@@ -100,9 +100,10 @@ class RenderResult:
 
 def corner_table(mesh: GarmentMesh) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Distinct (vertex, uv) corners of ``mesh``: their vertex ids, uv ids and the faces re-indexed to them."""
-    pairs = np.stack([mesh.faces.ravel(), mesh.face_uv.ravel()], axis=1).astype(np.int64)
-    unique, inverse = np.unique(pairs, axis=0, return_inverse=True)
-    return unique[:, 0], unique[:, 1], inverse.reshape(-1, 3).astype(np.int32)
+    n_uv = len(mesh.uv)
+    keys = mesh.faces.ravel().astype(np.int64) * n_uv + mesh.face_uv.ravel()  # one int per pair: a fast 1-D unique
+    unique, inverse = np.unique(keys, return_inverse=True)
+    return unique // n_uv, unique % n_uv, inverse.reshape(-1, 3).astype(np.int32)
 
 
 class NormalGather:

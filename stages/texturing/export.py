@@ -53,11 +53,14 @@ def glb_bytes(mesh: GarmentMesh, texture: Image.Image, texture_png: bytes | None
     return tm.export(file_type="glb"), corner_vertex.astype(np.int32)
 
 
-def write_textured_garment(mesh: GarmentMesh, texture: Image.Image, folder: Path, metrics: dict | None = None) -> None:
-    """garment.glb + texture.png + the mesh sidecar (mesh.npz, garment.json) into ``folder``."""
+def write_textured_garment(
+    mesh: GarmentMesh, texture: Image.Image, folder: Path, metrics: dict | None = None, texture_png: bytes | None = None
+) -> None:  # fmt: skip
+    """garment.glb + texture.png + the mesh sidecar (mesh.npz, garment.json) into ``folder``; ``texture_png``:
+    the texture's PNG file when it exists already (it is then stored as it is)."""
     folder = Path(folder)
     write_garment(mesh, folder, metrics, obj=False)
-    texture_png = png_bytes(texture.convert("RGB"))
+    texture_png = texture_png or png_bytes(texture.convert("RGB"))
     glb, corner_vertex = glb_bytes(mesh, texture, texture_png)
     (folder / GARMENT_GLB).write_bytes(glb)
     np.savez_compressed(folder / GLB_CORNERS, corner_vertex=corner_vertex)

@@ -178,14 +178,15 @@ def make_garments(
             info = json.loads((cdir / CANDIDATES_JSON).read_text())
             k = crow["chosen_index"]
             description = TextureDescription.from_json(json.dumps(info["descriptions"][k]))
-            texture = Image.open(cdir / f"atlas_{k}.png").convert("RGB")
+            atlas_png = (cdir / f"atlas_{k}.png").read_bytes()
+            texture = Image.open(io.BytesIO(atlas_png)).convert("RGB")
             render = Image.open(cdir / f"render_{k}.jpg").convert("RGB")
             texture_info = {
                 "description": json.loads(description.to_json()), "chosen_index": k, "scores": crow["scores"],
                 "filtered": crow["filtered"], "providers_used": info["providers_used"], "candidates_id": crow["id"],
             }  # fmt: skip
             with store.write_artifact("garment", gid) as tmp:
-                write_textured_garment(mesh, texture, tmp)
+                write_textured_garment(mesh, texture, tmp, texture_png=atlas_png)
                 render.save(tmp / RENDER_JPG, **_JPEG)
                 (tmp / TEXTURE_JSON).write_text(json.dumps(texture_info, indent=1, sort_keys=True))
             row = _artifact_row(
