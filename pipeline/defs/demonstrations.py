@@ -19,7 +19,7 @@ from .resources import StoreResource
 
 
 class DemonstrationsConfig(dg.Config):
-    episodes: int = 4  # attempts per materialization; only successful episodes are kept
+    episodes: int = 4  # attempts 0..N-1 (seeded); a re-run makes only those not recorded yet: raise N for more
     noise_miss_probability: float = NoiseConfig.miss_probability  # noised mode: per move, a shifted grasp
     noise_jitter_m: float = NoiseConfig.jitter_m  # noised mode: std of per-step target noise, metres
     width_px: int = 224
