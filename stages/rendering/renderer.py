@@ -172,6 +172,19 @@ def gripper_geometry(grippers: Sequence[GripperPose]) -> np.ndarray:
     return np.concatenate([positions, normals], axis=2).reshape(-1, 6)
 
 
+def table_fills_view(camera: PinholeCamera, table_size_m: float) -> bool:
+    """True when every image corner's ray meets the table square (the plane z = 0, centred at the origin) in
+    front of the camera: the table, a convex square, then covers the whole image."""
+    w, h = camera.width_px, camera.height_px
+    corners = np.array([[0, 0, 1], [w, 0, 1], [0, h, 1], [w, h, 1]], dtype=float)
+    rays = corners @ np.linalg.inv(camera.intrinsics).T @ camera.cam_to_world[:3, :3].T
+    eye = camera.cam_to_world[:3, 3]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t = -eye[2] / rays[:, 2]
+    hits = eye[:2] + t[:, None] * rays[:, :2]
+    return bool(np.all(t > 0) and np.all(np.abs(hits) <= table_size_m / 2))
+
+
 class Renderer:
     """Renders RGB, depth and a garment mask for one camera size; the camera pose may change per frame.
 
@@ -285,6 +298,7 @@ class Renderer:
             flipped = _FLIP_ROWS @ cam.gl_projection() @ cam.gl_view()
             self._program["view_proj"].write(flipped.T.astype("f4").tobytes())
             self._view_proj_camera = cam
+            self._background_visible = not table_fills_view(cam, self.scene.table.size_m)
 
         self.fbo.use()
         self.fbo.clear(0.0, 0.0, 0.0, 0.0, depth=1.0)
@@ -303,9 +317,10 @@ class Renderer:
             self._gripper_buffer.write(geometry.tobytes())
             self._draw(self._gripper_vao, self._white, 0.0, 1.0, tint=self.scene.gripper_colour, count=len(geometry))
         self._draw(self._table_vao, self._table_texture, mask_value=0.0, inside_shade=1.0)
-        self._bg_texture.use(0)
-        self._bg_program["image"].value = 0
-        self._bg_vao.render(moderngl.TRIANGLES)
+        if self._background_visible:  # otherwise a whole-frame pass whose every fragment fails the depth test
+            self._bg_texture.use(0)
+            self._bg_program["image"].value = 0
+            self._bg_vao.render(moderngl.TRIANGLES)
 
         h, w = cam.height_px, cam.width_px
         rgb = np.frombuffer(self.fbo.read(components=3, attachment=0), np.uint8).reshape(h, w, 3)

@@ -151,6 +151,19 @@ def test_garment_render_and_keypoint_visibility():
     assert np.nonzero(blue)[0].max() < neck_y + 30  # the blue is at the neck
 
 
+def test_the_background_shows_only_where_the_table_does_not_reach():
+    from stages.rendering.renderer import table_fills_view
+
+    assert table_fills_view(top_camera(), 3.0)  # 1 m up, 60 degrees: about 1.15 m of table across
+    assert not table_fills_view(top_camera(), 1.0)
+    grazing = PinholeCamera.look_at((0, -2.0, 0.3), (0, 0, 0.2), W, H, 60.0)  # sees over the table's edge
+    assert not table_fills_view(grazing, 3.0)
+    with Renderer(top_camera(), Scene(background=Background(colour=(1.0, 0.0, 0.0)))) as r:
+        assert not (r.render().rgb[..., 0] > 200).any()  # covered by the table
+        side = r.render(camera=PinholeCamera.look_at((0, -2.0, 0.3), (0, 0, 0.2), W, H, 60.0)).rgb
+        assert ((side[..., 0] > 200) & (side[..., 1] < 50)).mean() > 0.2  # the red background above the horizon
+
+
 def test_bad_inputs_are_named():
     with pytest.raises(ValueError, match="image size"):
         PinholeCamera(0, 10, 1, 1, 0, 0, np.eye(4))
