@@ -63,14 +63,17 @@ class Move:
     picks: tuple[str, ...]  # keypoints to grasp: one per gripper used (two: bimanual)
     targets: tuple[Target, ...]  # where each pick is laid down
     drag: bool = False  # a drag across the table (low lift, rigid motion of the picked pair) instead of a fold
-    skip_within_m: float | None = None  # skipped when every pick is already this close to its target
+    skip_within_m: float | None = None  # skipped when every pick (or watched keypoint) is this close to its place
+    watch: tuple[str, ...] = ()  # the keypoints ``skip_within_m`` checks instead of the picks
+    hang: bool = False  # lift the picked pair until the garment hangs free, then lay it down along the layout
 
 
 def needed(move: Move, keypoints: Mapping[str, np.ndarray], layout: Mapping[str, np.ndarray]) -> bool:
-    """False for an aligning drag whose keypoints already lie within ``skip_within_m`` of their places."""
+    """False for an aligning move whose keypoints (the picks, or the watched ones) already lie within
+    ``skip_within_m`` of their places in the flat layout."""
     if move.skip_within_m is None:
         return True
-    gaps = [np.linalg.norm(point_of(keypoints, k)[:2] - point_of(layout, k)) for k in move.picks]
+    gaps = [np.linalg.norm(point_of(keypoints, k)[:2] - point_of(layout, k)) for k in move.watch or move.picks]
     return max(gaps) > move.skip_within_m
 
 
@@ -97,6 +100,13 @@ def _sleeves(max_past_m: float) -> Move:
 #: flat layout (rotating and straightening the garment). Long sleeves may land at most 8 cm past the side line.
 _ALIGN_TOP = (_align("shoulder_left", "shoulder_right"), _align("waist_left", "waist_right"))
 
+#: Trousers whose waist the leg drag pulled away again (twisted, knotted) are lifted by the leg ends until they
+#: hang free and laid down along the layout, waist first.
+_HANG_BY_LEGS = Move(
+    "hang by the legs", ("leg_left_outer", "leg_right_outer"), (Canonical(), Canonical()), hang=True,
+    skip_within_m=0.15, watch=("waist_left", "waist_right"),
+)  # fmt: skip
+
 STRATEGIES: Mapping[str, tuple[Move, ...]] = {
     "tshirt": (*_ALIGN_TOP, _sleeves(0.08), _BOTTOM_UP),
     "tshirt_lr": (*_ALIGN_TOP, _sleeves(0.08), _LEFT_TO_RIGHT),
@@ -105,6 +115,7 @@ STRATEGIES: Mapping[str, tuple[Move, ...]] = {
     "trousers": (
         _align("waist_left", "waist_right"),
         _align("leg_left_outer", "leg_right_outer"),
+        _HANG_BY_LEGS,
         Move("fold left leg onto right", ("waist_left", "leg_left_outer"), (At("waist_right"), At("leg_right_outer"))),
         Move("fold legs up", ("leg_right_outer", "leg_right_inner"), (At("waist_right"), At("crotch"))),
     ),
@@ -133,6 +144,8 @@ class MotionConfig:
     drag_lift_m: float = 0.03  # how high the picked points are carried in an aligning drag
     place_m: float = 0.012  # release height above the target's cloth surface
     retreat_m: float = 0.06  # rise after releasing
+    hang_clear_m: float = 0.1  # a hanging garment's lowest point above the table
+    hang_wait_steps: int = 3  # steps held still while hanging, for the swing to die down
 
     def lift_for(self, distance_m: float) -> float:
         return float(np.clip(self.lift_ratio * distance_m, self.min_lift_m, self.max_lift_m))
@@ -262,7 +275,9 @@ def plan_move(
     for g in active:
         closed[g] = True
     plan.waypoints.append(Waypoint({g: here[g].copy() for g in GRIPPERS}, dict(closed), "close"))
-    if move.drag:
+    if move.hang:
+        _hang(plan, here, closed, active, pick, place, motion, layout)
+    elif move.drag:
         _drag(plan, here, closed, active, pick, place, motion)
     else:
         _arc(plan, here, closed, active, pick, place, motion)
@@ -317,5 +332,38 @@ def _drag(plan, here, closed, active, pick, place, motion: MotionConfig) -> None
             z = pick[g][2] + (place[g][2] - pick[g][2]) * u + motion.drag_lift_m * np.sin(np.pi * u)
             paths[g][i] = (*moved[k], z)
     for point in _by_arc_length(paths, motion.step_m):
+        here.update(point)
+        plan.waypoints.append(Waypoint({g: here[g].copy() for g in here}, dict(closed), "carry"))
+
+
+def _hang(plan, here, closed, active, pick, place, motion: MotionConfig, layout) -> None:
+    """Lift the picked pair (held at their layout spacing) until the garment hangs free of the table, beyond
+    its places by the garment's length, then lower it diagonally onto the places so that it lays down flat
+    along the layout behind the grippers (twists and knots fall out while it hangs)."""
+    ys = np.array([np.asarray(v, float)[1] for v in layout.values()])
+    mean_y = float(np.mean([place[g][1] for g in active]))
+    # the far side of the layout from the picks: the garment is laid down towards it
+    side = -1.0 if mean_y >= float(ys.mean()) else 1.0
+    height = float(ys.max() - ys.min()) + motion.hang_clear_m
+    above = {g: np.array([place[g][0], place[g][1] + side * height, height]) for g in active}
+    src = np.array([pick[g][:2] for g in active])
+    dst = np.array([above[g][:2] for g in active])
+    angle, shift = _rigid_2d(src, dst) if len(active) == 2 else (0.0, dst[0] - src[0])
+    centre = src.mean(axis=0)
+    residual = dst - (_rotate(src, angle, centre) + shift)
+    lift = {g: np.zeros((_DENSE, 3)) for g in active}
+    for i, u in enumerate(np.linspace(0.0, 1.0, _DENSE)):
+        moved = _rotate(src, angle * u, centre) + shift * u + residual * u
+        for k, g in enumerate(active):
+            z = pick[g][2] + (height - pick[g][2]) * min(1.0, 2.0 * u)  # rise first, then carry over
+            lift[g][i] = (*moved[k], z)
+    for point in _by_arc_length(lift, motion.step_m):
+        here.update(point)
+        plan.waypoints.append(Waypoint({g: here[g].copy() for g in here}, dict(closed), "carry"))
+    for _ in range(motion.hang_wait_steps):
+        plan.waypoints.append(Waypoint({g: here[g].copy() for g in here}, dict(closed), "carry"))
+    u = np.linspace(0.0, 1.0, _DENSE)[:, None]
+    down = {g: above[g] + (place[g] - above[g]) * u for g in active}
+    for point in _by_arc_length(down, motion.step_m):
         here.update(point)
         plan.waypoints.append(Waypoint({g: here[g].copy() for g in here}, dict(closed), "carry"))

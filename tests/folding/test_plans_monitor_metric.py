@@ -7,7 +7,8 @@ from scipy.spatial.transform import Rotation
 from stages.folding.metric import FoldMetricConfig, aligned_distance
 from stages.folding.monitor import GraspMonitor
 from stages.folding.plans import (
-    STRATEGIES, Canonical, MotionConfig, Move, _reflect, _rigid_2d, _rotate, canonical_layout, plan_move, strategy_for,
+    STRATEGIES, Canonical, MotionConfig, Move, _reflect, _rigid_2d, _rotate, canonical_layout, needed, plan_move,
+    strategy_for,
 )  # fmt: skip
 from stages.garments import DEFAULT_TEMPLATES_DIR
 from stages.garments.keypoints import DETECTOR_CHANNELS, Category
@@ -32,7 +33,7 @@ def test_every_strategy_uses_only_its_categorys_keypoints():
         category = {"tshirt_lr": "tshirt"}.get(name, name)
         names = set(DETECTOR_CHANNELS[Category(category)])
         for move in moves:
-            named = list(move.picks) + [getattr(t, a) for t in move.targets for a in ("keypoint", "a", "b") if hasattr(t, a)]
+            named = list(move.picks) + list(move.watch) + [getattr(t, a) for t in move.targets for a in ("keypoint", "a", "b") if hasattr(t, a)]
             used = {k for name in named for k in name.split("|")}
             assert used <= names, (name, move.name, used - names)
     with pytest.raises(ValueError, match="unknown folding strategy 'origami'"):
@@ -90,6 +91,26 @@ def test_aligning_drag_ends_on_the_flat_layout(tshirt):
         assert np.linalg.norm(plan.place_m[g][:2] - layout[name]) <= MOTION.inset_m + 1e-9
     carry = [w for w in plan.waypoints if w.phase == "carry"]
     assert max(w.positions["left"][2] for w in carry) <= max(plan.pick_m["left"][2], 0.01) + MOTION.drag_lift_m + 1e-9
+
+
+def test_hanging_lift_clears_the_table_and_lays_down_on_the_layout():
+    trousers = synthesize_mesh(load_template(DEFAULT_TEMPLATES_DIR / "trousers.yaml"), 1, MeshConfig(edge_length_m=0.05))
+    layout = canonical_layout(trousers, False)
+    hang = next(m for m in STRATEGIES["trousers"] if m.hang)
+    flat = {k: np.array([*v, 0.002]) for k, v in layout.items()}
+    assert not needed(hang, flat, layout)  # a no-op from the flat start
+    twisted = dict(flat, waist_left=flat["waist_left"] + (0.3, -0.2, 0))
+    assert needed(hang, twisted, layout)
+    grippers = {"left": np.array([0.0, 0.0, 0.35]), "right": np.array([0.0, 0.0, 0.35])}
+    plan = plan_move(hang, twisted, grippers, layout, MOTION)
+    pts = np.array([[w.positions[g] for g in ("left", "right")] for w in plan.waypoints])
+    assert np.linalg.norm(np.diff(pts, axis=0), axis=2).max() <= MOTION.step_m + 1e-9
+    length = max(v[1] for v in layout.values()) - min(v[1] for v in layout.values())
+    assert pts[..., 2].max() >= length  # hangs free of the table
+    release = next(w for w in plan.waypoints if w.phase == "release")
+    for g, name in plan.assignment.items():  # laid down with the picks on their layout places
+        np.testing.assert_allclose(release.positions[g], plan.place_m[g], atol=1e-9)
+        assert np.linalg.norm(plan.place_m[g][:2] - layout[name]) <= MOTION.inset_m + 1e-9
 
 
 def _obs(tip, closed, keypoint):
