@@ -99,6 +99,9 @@ def _sleeves(max_past_m: float) -> Move:
 #: plus one per other category. Each starts by dragging the top, then the bottom corners to their places in the
 #: flat layout (rotating and straightening the garment). Long sleeves may land at most 8 cm past the side line.
 _ALIGN_TOP = (_align("shoulder_left", "shoulder_right"), _align("waist_left", "waist_right"))
+#: Cuffs far from their places after the body is aligned (a sleeve crumpled or thrown across) are dragged out.
+_CUFFS = ("sleeve_left_top|sleeve_left_bottom", "sleeve_right_top|sleeve_right_bottom")
+_ALIGN_SLEEVES = Move("align sleeves", _CUFFS, (Canonical(), Canonical()), drag=True, skip_within_m=0.15)
 
 #: Trousers whose waist the leg drag pulled away again (twisted, knotted) are lifted by the leg ends until they
 #: hang free and laid down along the layout, waist first.
@@ -108,8 +111,8 @@ _HANG_BY_LEGS = Move(
 )  # fmt: skip
 
 STRATEGIES: Mapping[str, tuple[Move, ...]] = {
-    "tshirt": (*_ALIGN_TOP, _sleeves(0.08), _BOTTOM_UP),
-    "tshirt_lr": (*_ALIGN_TOP, _sleeves(0.08), _LEFT_TO_RIGHT),
+    "tshirt": (*_ALIGN_TOP, _ALIGN_SLEEVES, _sleeves(0.08), _BOTTOM_UP),
+    "tshirt_lr": (*_ALIGN_TOP, _ALIGN_SLEEVES, _sleeves(0.08), _LEFT_TO_RIGHT),
     "hoodie": (*_ALIGN_TOP, _sleeves(0.08), _BOTTOM_UP),
     "vest": (*_ALIGN_TOP, _BOTTOM_UP),
     "trousers": (
