@@ -236,7 +236,10 @@ class Manifest:
         """Read one part aligned to the schema; FileNotFoundError passes through."""
         try:
             with self.fs.open(part, "rb") as fh:
-                raw = pq.read_table(fh)
+                # Single-threaded: parts are small, and Arrow's reader threads intermittently aborted short
+                # processes at exit ("terminate called without an active exception", 1 run in 10-20 of
+                # `foldnet lineage`; 0 in 80 without them).
+                raw = pq.read_table(fh, use_threads=False)
         except FileNotFoundError:
             raise
         except Exception as exc:  # corrupt parts must never be skipped silently
