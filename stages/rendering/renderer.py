@@ -129,11 +129,6 @@ class NormalGather:
         return normals / length
 
 
-def vertex_normals(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
-    """Area-weighted unit vertex normals."""
-    return NormalGather(faces, len(vertices))(vertices)
-
-
 def _unit_box() -> np.ndarray:
     """36 vertices (position, normal) of the box [-1, 1]^3, two triangles per side."""
     rows = []
