@@ -94,7 +94,7 @@ def make_texture_candidates(
 ) -> StageResult:
     """One candidate set per valid mesh: K atlases, their renders, the judge's scores and the chosen index."""
     params = {"config": request.config.__dict__, "providers": providers.names(), "base_seed": request.seed}
-    known = store.manifest("texture_candidates").ids()
+    known = {r["id"]: r for r in store.manifest("texture_candidates").read().to_pylist()}
     rows, failures, tiles = [], [], []
     out, failed = _Rows(store, "texture_candidates"), _Rows(store, "failures")
     renderer = None
@@ -104,7 +104,7 @@ def make_texture_candidates(
             seed = mesh_texturing_seed(request.seed, mesh_row["id"])
             cid = artifact_id("candidates", [mesh_row["id"]], params, seed, TEXTURING_CODE_VERSION)
             if cid in known and store.exists("candidates", cid):
-                row = store.manifest("texture_candidates").get(cid)
+                row = known[cid]
                 if len(tiles) < _GRID_TILES:
                     tiles.append(_open_image(store, f"{row['path']}/{SHEET_PNG}"))
                 rows.append(row)
@@ -161,14 +161,14 @@ def make_garments(
 ) -> StageResult:  # fmt: skip
     """The chosen candidate of each set on its mesh: a textured garment artifact (GLB + sidecar + render)."""
     meshes = {r["id"]: r for r in mesh_rows}
-    known = store.manifest("garments").ids()
+    known = {r["id"]: r for r in store.manifest("garments").read().to_pylist()}
     rows, tiles = [], []
     out = _Rows(store, "garments")
     try:
         for crow in tqdm(candidate_rows, desc="garments", disable=not progress, unit="garment"):
             gid = artifact_id("garment", [crow["id"]], {}, None, TEXTURING_CODE_VERSION)
             if gid in known and store.exists("garment", gid):
-                row = store.manifest("garments").get(gid)
+                row = known[gid]
                 if len(tiles) < _GRID_TILES:
                     tiles.append(_open_image(store, f"{row['path']}/{RENDER_JPG}"))
                 rows.append(row)
