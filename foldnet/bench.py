@@ -114,36 +114,80 @@ def _machine() -> dict:
     return {"cpu_count": os.cpu_count(), "processor": platform.processor() or platform.machine()}
 
 
-def bench_render(frames: int = 300, target_vertices: int = 4000) -> dict:
-    """Frames per second of a textured ~4K-vertex hoodie on the table with two grippers, RGB + depth + mask read
-    back every frame (and RGB only), at 480x360 and 224x224; vertices move every frame like a simulation's."""
-    from PIL import Image
-
+def _render_scene(width: int, height: int, cull_inside: bool, target_vertices: int = 4000):
+    """The render benchmark's scene: a textured ~4K-vertex hoodie, two grippers, 8 jittered vertex sets."""
     from stages.rendering import GripperPose, Renderer, Scene, head_camera
     from stages.texturing.describe import GrammarDescriber
     from stages.texturing.paint import ProceduralPainter
 
     template = load_template(DEFAULT_TEMPLATES_DIR / "hoodie.yaml")
     reference = len(synthesize_mesh(template, 0).vertices)
-    mesh = synthesize_mesh(template, 0, MeshConfig(edge_length_m=MeshConfig.edge_length_m * np.sqrt(reference / target_vertices)))
-    texture: Image.Image = ProceduralPainter().paint(GrammarDescriber().describe("hoodie", 0), 0, 512)
-    grippers = [GripperPose((0.3, 0.1, 0.12)), GripperPose((-0.3, 0.1, 0.12), closed=True)]
+    config = MeshConfig(edge_length_m=MeshConfig.edge_length_m * np.sqrt(reference / target_vertices))
+    mesh = synthesize_mesh(template, 0, config)
+    renderer = Renderer(head_camera(width, height), Scene(cull_inside=cull_inside))
+    renderer.set_garment(mesh, ProceduralPainter().paint(GrammarDescriber().describe("hoodie", 0), 0, 512))
     rng = np.random.default_rng(0)
     poses = [mesh.vertices + rng.normal(0, 0.002, mesh.vertices.shape) for _ in range(8)]
-    result = {"benchmark": "render", "vertices": len(mesh.vertices), "triangles": len(mesh.faces), "frames": frames}
+    grippers = [GripperPose((0.3, 0.1, 0.12)), GripperPose((-0.3, 0.1, 0.12), closed=True)]
+    return renderer, mesh, poses, grippers
+
+
+def _render_frames(renderer, poses, grippers, frames: int, **outputs) -> float:
+    """Seconds for ``frames`` frames (vertices change every frame, like a simulation's), after one warm-up."""
+    renderer.render(poses[0], grippers, **outputs)
+    start = time.perf_counter()
+    for i in range(frames):
+        renderer.render(poses[i % len(poses)], grippers, **outputs)
+    return time.perf_counter() - start
+
+
+def _render_worker(width: int, height: int, frames: int, barrier, seconds) -> None:
+    """One of the parallel renderers: set up, wait for the others, render, report the seconds taken."""
+    from stages.rendering import rasterize_in_calling_thread
+
+    rasterize_in_calling_thread()
+    renderer, _, poses, grippers = _render_scene(width, height, cull_inside=False)
+    renderer.render(poses[0], grippers)
+    barrier.wait()
+    seconds.put(_render_frames(renderer, poses, grippers, frames))
+
+
+def bench_render(frames: int = 300, workers: int | None = None) -> dict:
+    """Frames per second for a textured ~4K-vertex hoodie with table and two grippers, RGB + depth + mask read
+    back every frame, at 480x360 and 224x224.
+
+    ``fps_WxH`` is the machine's throughput as data generation uses it: ``workers`` processes (default: one per
+    core), each with its own renderer rasterizing in its own thread, all rendering at once. ``_one_renderer``
+    is a single renderer in one process with llvmpipe's own raster threads (a closed-loop policy's view).
+    """
+    import multiprocessing
+
+    workers = workers or os.cpu_count() or 1
+    result: dict = {"benchmark": "render", "frames": frames, "workers": workers}
+    spawn = multiprocessing.get_context("spawn")
     for width, height in ((480, 360), (224, 224)):
+        barrier, seconds = spawn.Barrier(workers), spawn.Queue()
+        procs = [spawn.Process(target=_render_worker, args=(width, height, frames, barrier, seconds))
+                 for _ in range(workers)]  # fmt: skip
+        for proc in procs:
+            proc.start()
+        slowest = max(seconds.get(timeout=600) for _ in procs)
+        for proc in procs:
+            proc.join()
+        result[f"fps_{width}x{height}"] = workers * frames / slowest
         for cull in (False, True):
-            with Renderer(head_camera(width, height), Scene(cull_inside=cull)) as renderer:
-                renderer.set_garment(mesh, texture)
-                for outputs, kwargs in (("", {}), ("_rgb_only", {"depth": False, "mask": False})):
-                    renderer.render(poses[0], grippers, **kwargs)
-                    start = time.perf_counter()
-                    for i in range(frames):
-                        renderer.render(poses[i % len(poses)], grippers, **kwargs)
-                    fps = frames / (time.perf_counter() - start)
-                    result[f"fps_{width}x{height}{'_culled' if cull else ''}{outputs}"] = fps
+            renderer, mesh, poses, grippers = _render_scene(width, height, cull)
+            with renderer:
+                name = f"fps_{width}x{height}_one_renderer{'_culled' if cull else ''}"
+                result[name] = frames / _render_frames(renderer, poses, grippers, frames)
+                if not cull:
+                    rgb_only = _render_frames(renderer, poses, grippers, frames, depth=False, mask=False)
+                    result[f"{name}_rgb_only"] = frames / rgb_only
+        result |= {"vertices": len(mesh.vertices), "triangles": len(mesh.faces)}
     result |= {
-        "note": "fps_WxH: two-sided garment, RGB + depth + mask read back; _culled: Scene(cull_inside=True)",
+        "note": "fps_WxH: `workers` processes rendering at once, one renderer each (llvmpipe rasterizing in the "
+        "calling thread); _one_renderer: one process and renderer; two-sided garment, RGB + depth + mask read "
+        "back unless _rgb_only; _culled: Scene(cull_inside=True)",
         "target_fps_480x360": 300, "target_fps_224x224": 500, "machine": _machine(),
         "gl_renderer": _gl_renderer(),
     }  # fmt: skip

@@ -22,7 +22,7 @@ from tqdm import tqdm
 
 from stages.datasets import EpisodeFormat, LeRobotWriter, PreparedEpisode
 from stages.garments.io import load_garment
-from stages.rendering import GripperPose, Renderer, Scene
+from stages.rendering import GripperPose, Renderer, Scene, rasterize_in_calling_thread
 from stages.robot import JOINT_NAMES, BimanualIK
 from stages.simulation.action import ACTION_DIM
 from stages.simulation.env import ResetOptions
@@ -242,7 +242,8 @@ def _outcomes(tasks: list[EpisodeTask], workers: int) -> Iterator[EpisodeOutcome
         yield from map(demo_worker, tasks)
         return
     spawn = multiprocessing.get_context("spawn")  # never fork a process that may hold Taichi or GL state
-    with ProcessPoolExecutor(workers, mp_context=spawn) as pool:
+    # each worker renders in its own thread: the workers, not llvmpipe's threads, fill the cores
+    with ProcessPoolExecutor(workers, mp_context=spawn, initializer=rasterize_in_calling_thread) as pool:
         yield from pool.map(demo_worker, tasks)
 
 

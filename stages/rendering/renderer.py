@@ -10,6 +10,7 @@ drawn twice with the same position: the welded simulation mesh stays welded on s
 
 from __future__ import annotations
 
+import os
 from dataclasses import dataclass
 from typing import Sequence
 
@@ -24,8 +25,8 @@ from .camera import PinholeCamera
 from .scene import Scene
 
 _FLIP_ROWS = np.diag([1.0, -1.0, 1.0, 1.0])  # renders the image upside down: framebuffer row 0 = image top
-_MIPMAP_LEVELS = 3
-_GARMENT_MASK = 1.0  # what garment fragments write to the mask attachment
+_MAX_MIP_LEVEL = 3  # coarser levels would blend the atlas' front and back halves across u = 0.5
+_GARMENT_MASK = 1.0  # what garment fragments write to the alpha channel, the mask
 _JAW_HALF_OPEN_M, _JAW_HALF_CLOSED_M = 0.04, 0.008  # gripper finger offsets from the tip centre
 
 _VERTEX_SHADER = """
@@ -52,16 +53,14 @@ _FRAGMENT_SHADER = """
 #version 330
 uniform sampler2D albedo;
 uniform float inside_shade;  // 1 for surfaces that look the same from both sides
-uniform float mask_value;    // written to the mask attachment: 1 for the garment
+uniform float mask_value;    // written to alpha, the mask: 1 for the garment
 uniform vec3 tint;           // multiplies the texture (white for textured surfaces)
 in vec2 v_uv;
 in vec2 v_light;
-layout(location = 0) out vec3 f_colour;
-layout(location = 1) out float f_mask;
+out vec4 f_colour_mask;
 void main() {
     float light = gl_FrontFacing ? v_light.x : v_light.y * inside_shade;
-    f_colour = texture(albedo, v_uv).rgb * tint * light;
-    f_mask = mask_value;
+    f_colour_mask = vec4(texture(albedo, v_uv).rgb * tint * light, mask_value);
 }
 """
 
@@ -75,10 +74,19 @@ _BACKGROUND_FS = """
 #version 330
 uniform sampler2D image;
 in vec2 v_uv;
-layout(location = 0) out vec3 f_colour;
-layout(location = 1) out float f_mask;
-void main() { f_colour = texture(image, v_uv).rgb; f_mask = 0.0; }
+out vec4 f_colour_mask;
+void main() { f_colour_mask = vec4(texture(image, v_uv).rgb, 0.0); }
 """
+
+
+def rasterize_in_calling_thread() -> None:
+    """Have llvmpipe rasterize in the calling thread (``LP_NUM_THREADS=0``) unless the user set a count.
+
+    For a process per core (parallel workers): llvmpipe otherwise starts a raster thread per core in every
+    process, which oversubscribes the CPU, and the hand-offs to its threads cost about a third of a frame. It
+    does nothing on a GPU driver. Call it before the process's first :class:`Renderer`.
+    """
+    os.environ.setdefault("LP_NUM_THREADS", "0")
 
 
 class RendererUnavailable(RuntimeError):
@@ -107,9 +115,11 @@ def corner_table(mesh: GarmentMesh) -> tuple[np.ndarray, np.ndarray, np.ndarray]
 
 
 class NormalGather:
-    """Area-weighted vertex normals of a fixed topology, evaluated at chosen vertices (unit, float32).
+    """Area-weighted vertex normals of a fixed topology at chosen vertices, float32 and not unit length (the
+    vertex shader normalizes them).
 
-    The vertex-face incidence is a sparse matrix built once, so a frame costs one sparse product.
+    The vertex-face incidence is a sparse matrix built once, so a frame costs three gathers, a cross product on
+    contiguous coordinate rows and one sparse product.
     """
 
     def __init__(self, faces: np.ndarray, n_vertices: int, at_vertices: np.ndarray | None = None):
@@ -117,16 +127,19 @@ class NormalGather:
         cols = np.tile(np.arange(len(faces)), 3)
         incidence = sp.csr_matrix((np.ones(len(rows), np.float32), (rows, cols)), shape=(n_vertices, len(faces)))
         self._incidence = incidence if at_vertices is None else incidence[at_vertices]
-        self._faces = faces
+        self._corners = [np.ascontiguousarray(faces[:, k]) for k in range(3)]
+        self._face_normals = np.empty((len(faces), 3), np.float32)
 
     def __call__(self, vertices: np.ndarray) -> np.ndarray:
-        v = vertices.astype(np.float32, copy=False)
-        f = self._faces
-        face_n = np.cross(v[f[:, 1]] - v[f[:, 0]], v[f[:, 2]] - v[f[:, 0]])
-        normals = np.asarray(self._incidence @ face_n, dtype=np.float32)
-        length = np.linalg.norm(normals, axis=1, keepdims=True)
-        np.maximum(length, 1e-12, out=length)
-        return normals / length
+        xyz = np.ascontiguousarray(vertices.T, dtype=np.float32)  # (3, n): each coordinate one contiguous row
+        a, b, c = (xyz[:, corner] for corner in self._corners)
+        b -= a
+        c -= a
+        n = self._face_normals
+        for k, (i, j) in enumerate(((1, 2), (2, 0), (0, 1))):
+            np.multiply(b[i], c[j], out=n[:, k])
+            n[:, k] -= b[j] * c[i]
+        return np.asarray(self._incidence @ n, dtype=np.float32)
 
 
 def _unit_box() -> np.ndarray:
@@ -167,25 +180,37 @@ def gripper_geometry(grippers: Sequence[GripperPose]) -> np.ndarray:
     return np.concatenate([positions, normals], axis=2).reshape(-1, 6)
 
 
-def table_fills_view(camera: PinholeCamera, table_size_m: float) -> bool:
-    """True when every image corner's ray meets the table square (the plane z = 0, centred at the origin) in
-    front of the camera: the table, a convex square, then covers the whole image."""
-    w, h = camera.width_px, camera.height_px
-    corners = np.array([[0, 0, 1], [w, 0, 1], [0, h, 1], [w, h, 1]], dtype=float)
-    rays = corners @ np.linalg.inv(camera.intrinsics).T @ camera.cam_to_world[:3, :3].T
-    eye = camera.cam_to_world[:3, 3]
-    with np.errstate(divide="ignore", invalid="ignore"):
-        t = -eye[2] / rays[:, 2]
-    hits = eye[:2] + t[:, None] * rays[:, :2]
-    return bool(np.all(t > 0) and np.all(np.abs(hits) <= table_size_m / 2))
+def _area(points: np.ndarray, faces: np.ndarray) -> float:
+    """Total area of the triangles ``faces`` over 2-D or 3-D ``points``."""
+    p = np.asarray(points, np.float64)
+    e1, e2 = p[faces[:, 1]] - p[faces[:, 0]], p[faces[:, 2]] - p[faces[:, 0]]
+    if p.shape[1] == 2:
+        return 0.5 * float(np.abs(e1[:, 0] * e2[:, 1] - e1[:, 1] * e2[:, 0]).sum())
+    return 0.5 * float(np.linalg.norm(np.cross(e1, e2), axis=1).sum())
+
+
+def mip_level(mesh: GarmentMesh, atlas_size_px: tuple[int, int], camera: PinholeCamera) -> int:
+    """The mip level of the atlas with texels closest to one per pixel for ``mesh`` at rest seen by ``camera``.
+
+    A head camera sees the cloth on the table at nearly one scale, so one level chosen per garment and camera
+    stands in for the per-pixel choice of trilinear filtering (about 15% of a frame in llvmpipe, measured).
+    """
+    world_m2, uv_area = _area(mesh.vertices, mesh.faces), _area(mesh.uv, mesh.face_uv)
+    if world_m2 <= 0 or uv_area <= 0:
+        return 0
+    texels_per_m = np.sqrt(atlas_size_px[0] * atlas_size_px[1] * uv_area / world_m2)
+    _, depth_m = camera.project(mesh.vertices.mean(axis=0, keepdims=True))
+    pixels_per_m = camera.fx_px / max(float(depth_m[0]), camera.near_m)
+    return int(np.clip(np.round(np.log2(max(texels_per_m / pixels_per_m, 1.0))), 0, _MAX_MIP_LEVEL))
 
 
 class Renderer:
     """Renders RGB, depth and a garment mask for one camera size; the camera pose may change per frame.
 
-    The image is rasterized upside down (flipped projection, clockwise front faces) so that the framebuffer's
-    first row is the image's top row and readback needs no flip. Draw order is front to back (garment,
-    grippers, table, then the background at the far plane) so hidden fragments fail the depth test early.
+    The table and background are drawn once per camera into a cached layer that each frame starts from (one
+    copy), so a frame rasterizes only the garment and the grippers. The image is rasterized upside down
+    (flipped projection, clockwise front faces) so that the framebuffer's first row is the image's top row, and
+    the mask is the colour buffer's alpha: one readback gives RGB and mask.
     """
 
     def __init__(self, camera: PinholeCamera, scene: Scene | None = None):
@@ -199,10 +224,9 @@ class Renderer:
         self.camera = camera
         self.scene = scene or Scene()
         size = (camera.width_px, camera.height_px)
-        self._depth = self.ctx.depth_texture(size)
-        self.fbo = self.ctx.framebuffer(
-            color_attachments=[self.ctx.renderbuffer(size, components=3), self.ctx.renderbuffer(size, components=1)],
-            depth_attachment=self._depth,
+        self.fbo, self._static_fbo = (
+            self.ctx.framebuffer([self.ctx.renderbuffer(size, components=4)], self.ctx.depth_renderbuffer(size))
+            for _ in range(2)
         )
         self.ctx.front_face = "cw"  # the flipped projection mirrors the winding
         self.ctx.depth_func = "<="  # the background quad sits exactly on the far plane
@@ -212,43 +236,46 @@ class Renderer:
         self._program["light_dir"].value = tuple(-light / np.linalg.norm(light))
         self._program["intensity"].value = self.scene.light.intensity
         self._program["ambient"].value = self.scene.light.ambient
-        self._white = self._texture(Image.new("RGB", (1, 1), "white"), mipmaps=False)
+        self._program["albedo"].value = 0
+        self._uniforms = {name: self._program[name] for name in ("mask_value", "inside_shade", "tint")}
+        self._white = self._texture(Image.new("RGB", (1, 1), "white"))
         self._init_static_scene()
         self._garment_vao = None
         self._garment_resources: list = []
-        self._garment_texture = None
+        self._garment_texture = self._atlas = None
+        self._atlas_level = -1
         self._view_proj_camera = None
         self._gripper_buffer = self.ctx.buffer(reserve=36 * 3 * 2 * 24 * 4, dynamic=True)
         self._gripper_vao = self.ctx.vertex_array(
             self._program, [(self._gripper_buffer, "3f 3f", "in_position", "in_normal")]
         )
+        self._gripper_poses: tuple = ()
 
     # -- setup ---------------------------------------------------------------------------------------------
-    def _texture(self, image: Image.Image, mipmaps: bool = True) -> moderngl.Texture:
+    def _texture(self, image: Image.Image, filter: int = moderngl.LINEAR) -> moderngl.Texture:
         img = image.convert("RGB").transpose(Image.Transpose.FLIP_TOP_BOTTOM)  # GL's row 0 is v = 0
         tex = self.ctx.texture(img.size, 3, img.tobytes())
-        if mipmaps:  # trilinear; anisotropic filtering doubled llvmpipe's fill cost for little visible gain
-            # Few levels: coarse levels would blend the atlas' front and back halves across u = 0.5.
-            tex.build_mipmaps(0, _MIPMAP_LEVELS)
-            tex.filter = (moderngl.LINEAR_MIPMAP_LINEAR, moderngl.LINEAR)
+        tex.filter = (filter, filter)
         return tex
 
     def _init_static_scene(self) -> None:
         quad = np.array([-1, -1, 1, -1, 1, 1, -1, -1, 1, 1, -1, 1], dtype=np.float32)
         self._bg_vao = self.ctx.vertex_array(self._bg_program, [(self.ctx.buffer(quad.tobytes()), "2f", "in_xy")])
-        self._bg_texture = self._texture(self.scene.background.image(), mipmaps=False)
-        self._bg_texture.filter = (moderngl.LINEAR, moderngl.LINEAR)
+        self._bg_texture = self._texture(self.scene.background.image())
         table = self.scene.table
         h = table.size_m / 2
         rows = [(x, y, 0.0, 0.0, 0.0, 1.0, u, v) for x, y, u, v in
                 ((-h, -h, 0, 0), (h, -h, 1, 0), (h, h, 1, 1), (-h, -h, 0, 0), (h, h, 1, 1), (-h, h, 0, 1))]  # fmt: skip
         buf = self.ctx.buffer(np.array(rows, dtype=np.float32).tobytes())
         self._table_vao = self.ctx.vertex_array(self._program, [(buf, "3f 3f 2f", "in_position", "in_normal", "in_uv")])
-        self._table_texture = self._texture(table.image(), mipmaps=False)
-        self._table_texture.filter = (moderngl.NEAREST, moderngl.NEAREST)  # grain is noise: aliasing it is noise
+        self._table_texture = self._texture(table.image(), moderngl.NEAREST)  # grain is noise: aliasing it is noise
 
     def set_garment(self, mesh: GarmentMesh, texture: Image.Image | None) -> None:
         """Upload a garment's topology, UVs and texture atlas (``None``: plain light grey), replacing the last."""
+        with self.ctx:  # current: another renderer in this thread may have made its own context current
+            self._set_garment(mesh, texture)
+
+    def _set_garment(self, mesh: GarmentMesh, texture: Image.Image | None) -> None:
         for resource in self._garment_resources:
             resource.release()
         self._mesh = mesh
@@ -270,9 +297,31 @@ class Renderer:
 
     def set_texture(self, texture: Image.Image | None) -> None:
         """Swap the current garment's texture atlas (``None``: plain light grey)."""
+        self._atlas = texture.convert("RGB") if texture is not None else Image.new("RGB", (4, 4), "#ccc")
+        self._atlas_level = -1
+        with self.ctx:
+            self._upload_atlas()
+
+    def _upload_atlas(self) -> None:
+        """Upload the atlas at the mip level that suits the current camera (again only when it changes)."""
+        level = mip_level(self._mesh, self._atlas.size, self.camera)
+        if level == self._atlas_level:
+            return
         if self._garment_texture is not None:
             self._garment_texture.release()
-        self._garment_texture = self._texture(texture if texture is not None else Image.new("RGB", (4, 4), "#ccc"))
+        factor = min(2**level, *self._atlas.size)
+        self._garment_texture = self._texture(self._atlas.reduce(factor) if factor > 1 else self._atlas)
+        self._atlas_level = level
+
+    def _render_static_layer(self) -> None:
+        """The table, and the background where the table does not reach, into the cached layer."""
+        self._static_fbo.use()
+        self._static_fbo.clear(0.0, 0.0, 0.0, 0.0, depth=1.0)
+        self.ctx.enable(moderngl.DEPTH_TEST)
+        self._draw(self._table_vao, self._table_texture, mask_value=0.0, inside_shade=1.0)
+        self._bg_texture.use(0)
+        self._bg_program["image"].value = 0
+        self._bg_vao.render(moderngl.TRIANGLES)
 
     # -- per frame -----------------------------------------------------------------------------------------
     def render(
@@ -284,6 +333,10 @@ class Renderer:
         mask: bool = True,
     ) -> RenderResult:
         """One frame of the current garment at ``vertices_m`` (default: its rest shape)."""
+        with self.ctx:
+            return self._render(vertices_m, grippers, camera, depth, mask)
+
+    def _render(self, vertices_m, grippers, camera, depth, mask) -> RenderResult:
         if camera is not None:
             if (camera.width_px, camera.height_px) != (self.camera.width_px, self.camera.height_px):
                 raise ValueError("render: a per-frame camera must keep the renderer's image size")
@@ -293,46 +346,45 @@ class Renderer:
             flipped = _FLIP_ROWS @ cam.gl_projection() @ cam.gl_view()
             self._program["view_proj"].write(flipped.T.astype("f4").tobytes())
             self._view_proj_camera = cam
-            self._background_visible = not table_fills_view(cam, self.scene.table.size_m)
+            self._render_static_layer()
+            if self._garment_vao is not None:
+                self._upload_atlas()
 
+        self.ctx.copy_framebuffer(self.fbo, self._static_fbo)  # colour and depth
         self.fbo.use()
-        self.fbo.clear(0.0, 0.0, 0.0, 0.0, depth=1.0)
         self.ctx.enable(moderngl.DEPTH_TEST)
-        if self.scene.cull_inside:
-            self.ctx.enable(moderngl.CULL_FACE)
         if self._garment_vao is not None:
-            verts = self._mesh.vertices if vertices_m is None else np.asarray(vertices_m)
-            self._garment_positions.write(verts[self._corner_vertex].astype(np.float32).tobytes())
-            self._garment_normals.write(self._normals(verts).tobytes())
+            if self.scene.cull_inside:
+                self.ctx.enable(moderngl.CULL_FACE)
+            verts = np.asarray(self._mesh.vertices if vertices_m is None else vertices_m, dtype=np.float32)
+            self._garment_positions.write(np.take(verts, self._corner_vertex, axis=0))
+            self._garment_normals.write(self._normals(verts))
             self._draw(self._garment_vao, self._garment_texture, _GARMENT_MASK, self.scene.inside_shade)
-        self.ctx.disable(moderngl.CULL_FACE)
+            self.ctx.disable(moderngl.CULL_FACE)
         if grippers:
-            geometry = gripper_geometry(grippers)
-            self._gripper_buffer.orphan(geometry.nbytes)
-            self._gripper_buffer.write(geometry.tobytes())
-            self._draw(self._gripper_vao, self._white, 0.0, 1.0, tint=self.scene.gripper_colour, count=len(geometry))
-        self._draw(self._table_vao, self._table_texture, mask_value=0.0, inside_shade=1.0)
-        if self._background_visible:  # otherwise a whole-frame pass whose every fragment fails the depth test
-            self._bg_texture.use(0)
-            self._bg_program["image"].value = 0
-            self._bg_vao.render(moderngl.TRIANGLES)
+            poses = tuple(grippers)
+            if poses != self._gripper_poses:
+                geometry = gripper_geometry(poses)
+                self._gripper_buffer.orphan(geometry.nbytes)
+                self._gripper_buffer.write(geometry.tobytes())
+                self._gripper_poses = poses
+            count = 36 * 3 * len(poses)
+            self._draw(self._gripper_vao, self._white, 0.0, 1.0, tint=self.scene.gripper_colour, count=count)
 
         h, w = cam.height_px, cam.width_px
-        rgb = np.frombuffer(self.fbo.read(components=3, attachment=0), np.uint8).reshape(h, w, 3)
-        mask_px = None
-        if mask:
-            mask_px = np.frombuffer(self.fbo.read(components=1, attachment=1), np.uint8).reshape(h, w) > 127
+        rgba = np.frombuffer(self.fbo.read(components=4), np.uint8).reshape(h, w, 4)
         depth_m = None
-        if depth:
-            depth_m = cam.linear_depth(np.frombuffer(self._depth.read(), np.float32).reshape(h, w))
-        return RenderResult(rgb=rgb, depth_m=depth_m, mask=mask_px)
+        if depth:  # read as the buffer's 32-bit integers: a quarter of the time of llvmpipe's float conversion
+            window = np.frombuffer(self.fbo.read(components=1, attachment=-1, dtype="u4"), np.uint32).astype(np.float32)
+            window *= np.float32(2.0**-32)
+            depth_m = cam.linear_depth(window.reshape(h, w))
+        return RenderResult(rgb=rgba[..., :3], depth_m=depth_m, mask=rgba[..., 3] > 127 if mask else None)
 
     def _draw(self, vao, texture, mask_value: float, inside_shade: float, tint=(1.0, 1.0, 1.0), count=-1) -> None:
         texture.use(0)
-        self._program["albedo"].value = 0
-        self._program["mask_value"].value = mask_value
-        self._program["inside_shade"].value = inside_shade
-        self._program["tint"].value = tuple(tint)
+        self._uniforms["mask_value"].value = mask_value
+        self._uniforms["inside_shade"].value = inside_shade
+        self._uniforms["tint"].value = tuple(tint)
         vao.render(moderngl.TRIANGLES, vertices=count)
 
     def close(self) -> None:

@@ -1,5 +1,7 @@
 """The renderer against scenes whose images are known analytically."""
 
+import os
+
 import numpy as np
 import pytest
 from PIL import Image
@@ -152,16 +154,35 @@ def test_garment_render_and_keypoint_visibility():
 
 
 def test_the_background_shows_only_where_the_table_does_not_reach():
-    from stages.rendering.renderer import table_fills_view
-
-    assert table_fills_view(top_camera(), 3.0)  # 1 m up, 60 degrees: about 1.15 m of table across
-    assert not table_fills_view(top_camera(), 1.0)
-    grazing = PinholeCamera.look_at((0, -2.0, 0.3), (0, 0, 0.2), W, H, 60.0)  # sees over the table's edge
-    assert not table_fills_view(grazing, 3.0)
     with Renderer(top_camera(), Scene(background=Background(colour=(1.0, 0.0, 0.0)))) as r:
-        assert not (r.render().rgb[..., 0] > 200).any()  # covered by the table
+        assert not (r.render().rgb[..., 0] > 200).any()  # 1 m up, 60 degrees: the 3 m table covers the view
         side = r.render(camera=PinholeCamera.look_at((0, -2.0, 0.3), (0, 0, 0.2), W, H, 60.0)).rgb
         assert ((side[..., 0] > 200) & (side[..., 1] < 50)).mean() > 0.2  # the red background above the horizon
+
+
+def test_each_frame_starts_from_the_bare_table(renderer):
+    """The cached table layer is copied under every frame: nothing of an earlier frame's garment remains."""
+    renderer.set_garment(square(0.1, 0.01), split_atlas())
+    bare = renderer.render(np.full((4, 3), 10.0))  # every vertex far outside the view
+    first = renderer.render(renderer._mesh.vertices + (0.2, 0, 0))
+    second = renderer.render(renderer._mesh.vertices - (0.2, 0, 0))
+    assert first.mask.sum() == pytest.approx(second.mask.sum(), rel=0.05) and first.mask.sum() > 500
+    assert not (first.mask & second.mask).any()
+    away = ~second.mask
+    np.testing.assert_array_equal(second.rgb[away], bare.rgb[away])
+    np.testing.assert_array_equal(second.depth_m[away], bare.depth_m[away])
+
+
+def test_the_atlas_level_follows_texels_per_pixel():
+    from stages.rendering.renderer import mip_level
+
+    mesh = square(0.25, 0.0)  # 0.5 m across on half the atlas' width and all its height
+    near = top_camera(500, 500)  # 60 degrees from 1 m: fx = 433 px, so 433 px per metre on the table
+    # a 1000 x 1000 atlas: 1000 texels/m along u, 2000 along v, 1414 on average: 3.3 texels per pixel
+    assert mip_level(mesh, (1000, 1000), near) == 2  # log2(3.3) = 1.7, the nearest level
+    assert mip_level(mesh, (250, 250), near) == 0  # 0.8 texels per pixel (magnified): the full atlas
+    far = PinholeCamera.look_at((0, 0, 4.0), (0, 0, 0), 500, 500, hfov_deg=60.0, up=(0, 1, 0))
+    assert mip_level(mesh, (1000, 1000), far) == 3  # 13 texels per pixel, capped at the coarsest level used
 
 
 def test_bad_inputs_are_named():
@@ -173,3 +194,14 @@ def test_bad_inputs_are_named():
         Background(kind="image")
     with Renderer(top_camera()) as r, pytest.raises(ValueError, match="image size"):
         r.render(camera=top_camera(64, 64))
+
+
+def test_rasterize_in_calling_thread_keeps_a_chosen_thread_count(monkeypatch):
+    from stages.rendering import rasterize_in_calling_thread
+
+    monkeypatch.delenv("LP_NUM_THREADS", raising=False)
+    rasterize_in_calling_thread()
+    assert os.environ["LP_NUM_THREADS"] == "0"
+    monkeypatch.setenv("LP_NUM_THREADS", "3")
+    rasterize_in_calling_thread()
+    assert os.environ["LP_NUM_THREADS"] == "3"
