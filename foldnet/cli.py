@@ -174,6 +174,7 @@ def textured_garments(
 ) -> list[tuple[str, str]]:
     """(garment id, folder) of ``count`` textured garments of a template, made or found in ``store``."""
     from stages.garments.generate import MeshSetRequest, generate_meshes
+    from stages.folding.demos import garment_folders
     from stages.garments.mesh import MeshConfig
     from stages.texturing.combine import Providers
     from stages.texturing.generate import TexturingRequest, make_garments, make_texture_candidates
@@ -183,7 +184,7 @@ def textured_garments(
     meshes = generate_meshes(store, request, progress=progress)
     cands = make_texture_candidates(store, TexturingRequest(meshes.mesh_rows, seed=seed), Providers(), progress)
     made = make_garments(store, cands.rows, meshes.mesh_rows, progress=progress)
-    return [(r["id"], str(store.local_path(r["path"]))) for r in made.rows]
+    return garment_folders(store, made.rows)
 
 
 def cmd_demos(args: argparse.Namespace) -> int:

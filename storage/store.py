@@ -254,6 +254,18 @@ class ArtifactStore:
         """Registered manifests that hold at least one part file."""
         return [name for name in MANIFEST_SCHEMAS if self.manifest(name).parts()]
 
+    @contextmanager
+    def local_copy(self, path: str) -> Iterator[pathlib.Path]:
+        """A local directory with the files of the artifact at ``path``: the artifact itself on a local store,
+        a temporary download (removed on exit) from a remote one. For readers that need real files."""
+        local = self.local_path(path)
+        if local is not None:
+            yield local
+            return
+        with tempfile.TemporaryDirectory(prefix="foldnet-fetch-") as tmp:
+            self.fs.get(path.rstrip("/") + "/", tmp + "/", recursive=True)
+            yield pathlib.Path(tmp)
+
     def local_path(self, path: str) -> pathlib.Path | None:
         """Local filesystem path for a store path, or None for remote stores."""
         if not self._local:

@@ -9,7 +9,7 @@ from pathlib import Path
 import dagster as dg
 
 from stages.datasets import validate_dataset
-from stages.folding.demos import DEMOS_CODE_VERSION, DemoConfig, DemoRequest, generate_demonstrations
+from stages.folding.demos import DEMOS_CODE_VERSION, DemoConfig, DemoRequest, garment_folders, generate_demonstrations
 from stages.folding.expert import NoiseConfig
 from storage import artifact_id
 
@@ -49,7 +49,7 @@ def demonstrations(
     template, mode = keys["template"], keys["mode"]
     artifact_store = store.store()
     rows = {r["id"]: r for r in artifact_store.manifest("garments").read().to_pylist()}
-    folders = [(g, str(artifact_store.local_path(rows[g]["path"]))) for g in garments]
+    folders = garment_folders(artifact_store, [rows[g] for g in garments])
     root = Path(artifact_store.root) / "datasets" / mode / template
     demo = DemoConfig(
         mode=mode, width_px=config.width_px, height_px=config.height_px,

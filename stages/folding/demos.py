@@ -180,6 +180,20 @@ class DemoRequest:
     workers: int = 1
 
 
+def garment_folders(store: ArtifactStore, rows: list[dict]) -> list[tuple[str, str]]:
+    """(garment id, folder) of ``garments`` manifest rows, for :class:`DemoRequest`.
+
+    Workers read the garments and write the LeRobot dataset as local files, so the store must be local (or a
+    mounted shared filesystem, as on a cluster).
+    """
+    if not store.is_local:
+        raise ValueError(
+            f"demonstrations need a local data root (garments are read and datasets written as local files); "
+            f"{store.root} is remote: use a local path or a mounted shared filesystem"
+        )
+    return [(row["id"], str(store.local_path(row["path"]))) for row in rows]
+
+
 @dataclass(frozen=True)
 class DemoSummary:
     attempted: int

@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import tempfile
-from pathlib import Path
 from typing import Iterable, Mapping
 
 from storage import ArtifactStore, content_hash
@@ -24,11 +22,7 @@ def verify_mesh_rows(store: ArtifactStore, rows: Iterable[Mapping]) -> dict[str,
         if digest != row["content_hash"]:
             problems[row["id"]] = "content hash differs from the manifest"
             continue
-        local = store.local_path(path)
-        with tempfile.TemporaryDirectory() as tmp:
-            if local is None:  # remote store: fetch a copy to read
-                store.fs.get(path + "/", tmp + "/", recursive=True)
-                local = Path(tmp)
+        with store.local_copy(path) as local:
             validity = check_mesh(load_garment(local))
         if not validity.valid:
             problems[row["id"]] = "; ".join(validity.problems)

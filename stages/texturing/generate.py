@@ -110,7 +110,8 @@ def make_texture_candidates(
                 rows.append(row)
                 continue
             renderer = renderer or judge_renderer(request.config)
-            mesh = load_garment(_local(store, mesh_row["path"]))
+            with store.local_copy(mesh_row["path"]) as folder:
+                mesh = load_garment(folder)
             try:
                 cset = make_candidate_set(mesh, providers, request.config, seed, renderer)
             except ProviderError as error:
@@ -173,14 +174,15 @@ def make_garments(
                     tiles.append(_open_image(store, f"{row['path']}/{RENDER_JPG}"))
                 rows.append(row)
                 continue
-            mesh = load_garment(_local(store, meshes[crow["mesh_id"]]["path"]))
-            cdir = _local(store, crow["path"])
-            info = json.loads((cdir / CANDIDATES_JSON).read_text())
+            with store.local_copy(meshes[crow["mesh_id"]]["path"]) as folder:
+                mesh = load_garment(folder)
+            cdir = crow["path"]
+            info = json.loads(_read(store, f"{cdir}/{CANDIDATES_JSON}"))
             k = crow["chosen_index"]
             description = TextureDescription.from_json(json.dumps(info["descriptions"][k]))
-            atlas_png = (cdir / f"atlas_{k}.png").read_bytes()
+            atlas_png = _read(store, f"{cdir}/atlas_{k}.png")
             texture = Image.open(io.BytesIO(atlas_png)).convert("RGB")
-            render = Image.open(cdir / f"render_{k}.jpg").convert("RGB")
+            render = _open_image(store, f"{cdir}/render_{k}.jpg")
             texture_info = {
                 "description": json.loads(description.to_json()), "chosen_index": k, "scores": crow["scores"],
                 "filtered": crow["filtered"], "providers_used": info["providers_used"], "candidates_id": crow["id"],
@@ -222,13 +224,10 @@ def _artifact_row(
     }  # fmt: skip
 
 
-def _local(store: ArtifactStore, path: str) -> Path:
-    local = store.local_path(path)
-    if local is None:
-        raise NotImplementedError(f"{path}: texturing reads mesh files locally; remote stores need a local cache")
-    return local
+def _read(store: ArtifactStore, path: str) -> bytes:
+    with store.fs.open(path, "rb") as f:
+        return f.read()
 
 
 def _open_image(store: ArtifactStore, path: str) -> Image.Image:
-    with store.fs.open(path, "rb") as f:
-        return Image.open(io.BytesIO(f.read())).convert("RGB")
+    return Image.open(io.BytesIO(_read(store, path))).convert("RGB")

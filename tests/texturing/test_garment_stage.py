@@ -145,3 +145,29 @@ def test_heuristic_judge_prefers_plausible_textures_on_real_renders(meshes):
     ).rows
     spreads = [max(r["scores"]) - min(r["scores"]) for r in rows]
     assert max(spreads) > 0.5
+
+
+def test_a_remote_store_textures_the_same_garments(meshes):
+    """On an object store (fsspec memory://) the stages fetch meshes and candidates and upload the garments;
+    demonstrations, which write local datasets, refuse it with a clear error."""
+    import uuid
+
+    from stages.folding.demos import garment_folders
+
+    local, local_rows = meshes
+    remote = ArtifactStore(f"memory://foldnet-test-{uuid.uuid4().hex}")
+    mesh_rows = generate_meshes(
+        remote, MeshSetRequest(DEFAULT_TEMPLATES_DIR / "tshirt_short.yaml", count=3, config=COARSE, previews=False)
+    ).mesh_rows
+    assert [r["id"] for r in mesh_rows] == [r["id"] for r in local_rows]
+    made = []
+    for store, rows in ((local, local_rows), (remote, mesh_rows)):
+        cands = make_texture_candidates(store, TexturingRequest(rows, SMALL), Providers())
+        made.append(make_garments(store, cands.rows, rows).rows)
+    assert [r["id"] for r in made[1]] == [r["id"] for r in made[0]]
+    assert [r["content_hash"] for r in made[1]] == [r["content_hash"] for r in made[0]]
+    with remote.local_copy(made[1][0]["path"]) as folder:
+        assert load_garment(folder).keypoint_vertices and load_texture(folder).size == (128, 128)
+    with pytest.raises(ValueError, match="memory://.*is remote"):
+        garment_folders(remote, made[1])
+    assert garment_folders(local, made[0])[0] == (made[0][0]["id"], str(local.local_path(made[0][0]["path"])))
