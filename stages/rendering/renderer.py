@@ -18,6 +18,7 @@ import moderngl
 import numpy as np
 import scipy.sparse as sp
 from PIL import Image
+from scipy.sparse.csgraph import dijkstra
 
 from stages.garments.mesh import GarmentMesh
 
@@ -180,6 +181,29 @@ def gripper_geometry(grippers: Sequence[GripperPose]) -> np.ndarray:
     return np.concatenate([positions, normals], axis=2).reshape(-1, 6)
 
 
+def two_sided_faces(mesh: GarmentMesh, within_m: float) -> np.ndarray:
+    """Per face, whether its inside can show: a corner within ``within_m`` (along the rest-shape edges) of an
+    open edge (an edge of one face only: the welded garment is closed except at its openings), or a face of a
+    part small enough to lie open, every point of it within twice that of an opening (a hood, a short sleeve)."""
+    faces = mesh.faces
+    edges = np.sort(np.concatenate([faces[:, [0, 1]], faces[:, [1, 2]], faces[:, [2, 0]]]), axis=1)
+    edges, uses = np.unique(edges, axis=0, return_counts=True)
+    open_vertices = np.unique(edges[uses == 1])
+    if len(open_vertices) == 0:
+        return np.zeros(len(faces), bool)
+    length = np.linalg.norm(mesh.vertices[edges[:, 0]] - mesh.vertices[edges[:, 1]], axis=1)
+    n = len(mesh.vertices)
+    graph = sp.csr_matrix((length, (edges[:, 0], edges[:, 1])), shape=(n, n))
+    corner_m = dijkstra(graph, directed=False, indices=open_vertices, min_only=True)[faces]
+    two_sided = (corner_m < within_m).any(axis=1)
+    face_far_m = corner_m.max(axis=1)
+    for part in np.unique(mesh.face_part):
+        in_part = mesh.face_part == part
+        if face_far_m[in_part].max() <= 2 * within_m:
+            two_sided[in_part] = True
+    return two_sided
+
+
 def _area(points: np.ndarray, faces: np.ndarray) -> float:
     """Total area of the triangles ``faces`` over 2-D or 3-D ``points``."""
     p = np.asarray(points, np.float64)
@@ -285,7 +309,11 @@ class Renderer:
         self._garment_positions = self.ctx.buffer(reserve=n * 12, dynamic=True)
         self._garment_normals = self.ctx.buffer(reserve=n * 12, dynamic=True)
         uv = self.ctx.buffer(mesh.uv[corner_uv].astype(np.float32).tobytes())
-        index = self.ctx.buffer(corner_faces.tobytes())
+        within = self.scene.inside_visible_within_m
+        two_sided = np.ones(len(mesh.faces), bool) if within is None else two_sided_faces(mesh, within)
+        order = np.argsort(two_sided, kind="stable")  # one-sided faces first, each group in the mesh's order
+        self._one_sided_indices = 3 * int(np.count_nonzero(~two_sided))
+        index = self.ctx.buffer(corner_faces[order].tobytes())
         self._garment_vao = self.ctx.vertex_array(
             self._program,
             [(self._garment_positions, "3f", "in_position"), (self._garment_normals, "3f", "in_normal"),
@@ -354,13 +382,16 @@ class Renderer:
         self.fbo.use()
         self.ctx.enable(moderngl.DEPTH_TEST)
         if self._garment_vao is not None:
-            if self.scene.cull_inside:
-                self.ctx.enable(moderngl.CULL_FACE)
             verts = np.asarray(self._mesh.vertices if vertices_m is None else vertices_m, dtype=np.float32)
             self._garment_positions.write(np.take(verts, self._corner_vertex, axis=0))
             self._garment_normals.write(self._normals(verts))
-            self._draw(self._garment_vao, self._garment_texture, _GARMENT_MASK, self.scene.inside_shade)
+            split = 3 * len(self._mesh.faces) if self.scene.cull_inside else self._one_sided_indices
+            self.ctx.enable(moderngl.CULL_FACE)
+            self._draw(self._garment_vao, self._garment_texture, _GARMENT_MASK, self.scene.inside_shade, count=split)
             self.ctx.disable(moderngl.CULL_FACE)
+            if split < 3 * len(self._mesh.faces):
+                self._draw(self._garment_vao, self._garment_texture, _GARMENT_MASK, self.scene.inside_shade,
+                           count=3 * len(self._mesh.faces) - split, first=split)  # fmt: skip
         if grippers:
             poses = tuple(grippers)
             if poses != self._gripper_poses:
@@ -380,12 +411,13 @@ class Renderer:
             depth_m = cam.linear_depth(window.reshape(h, w))
         return RenderResult(rgb=rgba[..., :3], depth_m=depth_m, mask=rgba[..., 3] > 127 if mask else None)
 
-    def _draw(self, vao, texture, mask_value: float, inside_shade: float, tint=(1.0, 1.0, 1.0), count=-1) -> None:
+    def _draw(self, vao, texture, mask_value: float, inside_shade: float, tint=(1.0, 1.0, 1.0), count=-1,
+              first=0) -> None:  # fmt: skip
         texture.use(0)
         self._uniforms["mask_value"].value = mask_value
         self._uniforms["inside_shade"].value = inside_shade
         self._uniforms["tint"].value = tuple(tint)
-        vao.render(moderngl.TRIANGLES, vertices=count)
+        vao.render(moderngl.TRIANGLES, vertices=count, first=first)
 
     def close(self) -> None:
         self.ctx.release()

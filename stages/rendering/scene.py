@@ -90,7 +90,14 @@ class Scene:
     light: Light = field(default_factory=Light)
     gripper_colour: RGB = (0.15, 0.15, 0.17)
     inside_shade: float = 0.8  # the inner side of the fabric (seen through openings) is a bit darker
-    # Skip triangles whose outside faces away from the camera. A two-layer garment is a closed surface, so from
-    # outside only its inside seen through an opening (a lifted hem, the neck) is lost; it halves the triangles
-    # llvmpipe must set up. Off by default: the garment is drawn two-sided.
+    # The fabric's inside can only be seen through an opening (neck, cuffs, hem): faces farther than this along
+    # the cloth from every open edge are drawn one-sided, which spares llvmpipe most of the hidden layer's
+    # triangles. None: every face two-sided.
+    inside_visible_within_m: float | None = 0.1
+    # Skip every triangle whose outside faces away from the camera, near openings too: the inside seen through
+    # them is lost. Halves the triangles.
     cull_inside: bool = False
+
+    def __post_init__(self) -> None:
+        if self.inside_visible_within_m is not None and not self.inside_visible_within_m > 0:
+            raise ValueError("scene.inside_visible_within_m must be positive (or None: every face two-sided)")

@@ -205,3 +205,31 @@ def test_rasterize_in_calling_thread_keeps_a_chosen_thread_count(monkeypatch):
     monkeypatch.setenv("LP_NUM_THREADS", "3")
     rasterize_in_calling_thread()
     assert os.environ["LP_NUM_THREADS"] == "3"
+
+
+def test_two_sided_faces_are_those_whose_inside_can_show():
+    from stages.rendering.renderer import two_sided_faces
+
+    hoodie = synthesize_mesh(load_template(DEFAULT_TEMPLATES_DIR / "hoodie.yaml"), 0, MeshConfig())
+    two_sided = two_sided_faces(hoodie, 0.1)
+    part = np.asarray(hoodie.part_names)[hoodie.face_part]
+    assert two_sided[part == "hood"].all()  # a small part that lies open: its inside shows anywhere
+    body = part == "body"
+    assert 0.1 < two_sided[body].mean() < 0.6  # the body only near the neck and the hem
+    centre = hoodie.vertices[hoodie.faces].mean(axis=1)
+    middle = (np.abs(centre[:, 1] - np.median(centre[body, 1])) < 0.03) & (np.abs(centre[:, 0]) < 0.05)
+    assert not two_sided[body & middle].any()  # the middle of the body is far from every opening
+    assert two_sided_faces(square(0.3, 0.0), 0.1).all()  # one layer: every edge open, one small part
+
+
+def test_one_sided_faces_change_nothing_on_a_flat_garment():
+    mesh = synthesize_mesh(load_template(DEFAULT_TEMPLATES_DIR / "tshirt_short.yaml"), 3, MeshConfig(edge_length_m=0.04))
+    outs = []
+    for within in (0.1, None):
+        with Renderer(top_camera(320, 240), Scene(inside_visible_within_m=within)) as r:
+            r.set_garment(mesh, split_atlas(256))
+            outs.append(r.render(mesh.vertices + (0, 0, 0.05)))
+    np.testing.assert_array_equal(outs[0].mask, outs[1].mask)
+    assert (np.abs(outs[0].rgb.astype(int) - outs[1].rgb.astype(int)).max(axis=2) > 8).mean() < 0.002
+    with pytest.raises(ValueError, match="inside_visible_within_m"):
+        Scene(inside_visible_within_m=0.0)
