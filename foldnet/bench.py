@@ -186,8 +186,8 @@ def bench_render(frames: int = 300, workers: int | None = None) -> dict:
         result |= {"vertices": len(mesh.vertices), "triangles": len(mesh.faces)}
     result |= {
         "note": "fps_WxH: `workers` processes rendering at once, one renderer each (llvmpipe rasterizing in the "
-        "calling thread); _one_renderer: one process and renderer; two-sided garment, RGB + depth + mask read "
-        "back unless _rgb_only; _culled: Scene(cull_inside=True)",
+        "calling thread); _one_renderer: one process and renderer; the default Scene (faces within 10 cm of an "
+        "opening two-sided), RGB + depth + mask read back unless _rgb_only; _culled: Scene(cull_inside=True)",
         "target_fps_480x360": 300, "target_fps_224x224": 500, "machine": _machine(),
         "gl_renderer": _gl_renderer(),
     }  # fmt: skip
