@@ -84,8 +84,8 @@ def rasterize_in_calling_thread() -> None:
     """Have llvmpipe rasterize in the calling thread (``LP_NUM_THREADS=0``) unless the user set a count.
 
     For a process per core (parallel workers): llvmpipe otherwise starts a raster thread per core in every
-    process, which oversubscribes the CPU, and the hand-offs to its threads cost about a third of a frame. It
-    does nothing on a GPU driver. Call it before the process's first :class:`Renderer`.
+    process, which oversubscribes the CPU, and the hand-offs to its threads added about a third to a frame's CPU
+    time here. It does nothing on a GPU driver. Call it before the process's first :class:`Renderer`.
     """
     os.environ.setdefault("LP_NUM_THREADS", "0")
 
@@ -102,7 +102,7 @@ class GripperPose:
 
 @dataclass(frozen=True)
 class RenderResult:
-    rgb: np.ndarray  # (H, W, 3) uint8, row 0 at the top
+    rgb: np.ndarray  # (H, W, 3) uint8, row 0 at the top; a view into the RGBA readback (not C-contiguous)
     depth_m: np.ndarray | None  # (H, W) float32 distance along the optical axis; inf where nothing was drawn
     mask: np.ndarray | None  # (H, W) bool, garment pixels
 
@@ -325,6 +325,8 @@ class Renderer:
 
     def set_texture(self, texture: Image.Image | None) -> None:
         """Swap the current garment's texture atlas (``None``: plain light grey)."""
+        if self._garment_vao is None:
+            raise RuntimeError("set_texture: no garment yet; call set_garment(mesh, texture) first")
         self._atlas = texture.convert("RGB") if texture is not None else Image.new("RGB", (4, 4), "#ccc")
         self._atlas_level = -1
         with self.ctx:
@@ -383,6 +385,8 @@ class Renderer:
         self.ctx.enable(moderngl.DEPTH_TEST)
         if self._garment_vao is not None:
             verts = np.asarray(self._mesh.vertices if vertices_m is None else vertices_m, dtype=np.float32)
+            if verts.shape != self._mesh.vertices.shape:
+                raise ValueError(f"render: vertices_m has shape {verts.shape}, the garment {self._mesh.vertices.shape}")
             self._garment_positions.write(np.take(verts, self._corner_vertex, axis=0))
             self._garment_normals.write(self._normals(verts))
             split = 3 * len(self._mesh.faces) if self.scene.cull_inside else self._one_sided_indices

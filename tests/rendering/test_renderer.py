@@ -192,8 +192,14 @@ def test_bad_inputs_are_named():
         PinholeCamera(10, 10, 1, 1, 0, 0, np.ones((4, 4)))
     with pytest.raises(ValueError, match="image_path"):
         Background(kind="image")
-    with Renderer(top_camera()) as r, pytest.raises(ValueError, match="image size"):
-        r.render(camera=top_camera(64, 64))
+    with Renderer(top_camera()) as r:
+        with pytest.raises(ValueError, match="image size"):
+            r.render(camera=top_camera(64, 64))
+        with pytest.raises(RuntimeError, match="set_garment"):
+            r.set_texture(split_atlas())
+        r.set_garment(square(0.1, 0.0), split_atlas())
+        with pytest.raises(ValueError, match=r"vertices_m has shape \(3, 3\), the garment \(4, 3\)"):
+            r.render(np.zeros((3, 3)))
 
 
 def test_rasterize_in_calling_thread_keeps_a_chosen_thread_count(monkeypatch):
