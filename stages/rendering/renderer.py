@@ -133,7 +133,7 @@ class NormalGather:
 
     def __call__(self, vertices: np.ndarray) -> np.ndarray:
         xyz = np.ascontiguousarray(vertices.T, dtype=np.float32)  # (3, n): each coordinate one contiguous row
-        a, b, c = (xyz[:, corner] for corner in self._corners)
+        a, b, c = (np.take(xyz, corner, axis=1) for corner in self._corners)  # take: faster than [:, corner]
         b -= a
         c -= a
         n = self._face_normals
