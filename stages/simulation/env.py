@@ -31,8 +31,9 @@ class SimConfig(BaseModel):
     backend: Backend = "cpu"
     control_dt_s: float = Field(0.05, gt=0, le=0.5, description="simulated time per env step (one action)")
     substeps: int = Field(20, ge=1, le=200, description="solver substeps per env step")
+    # 6 per 0.05 s: half folds of every template end with 0-0.6 % of faces crossed (4: 0.1-12 %, at 20 % less cost)
     collision_detections: int = Field(
-        4, ge=1, le=200, description="most self-collision candidate searches per env step (more: fewer leaks)"
+        6, ge=1, le=200, description="most self-collision candidate searches per env step (more: fewer leaks)"
     )
     self_collision: bool = True
     gravity_m_s2: float = Field(9.81, ge=0)

@@ -36,9 +36,14 @@ _HALF_FOLD = {
 _HALF_FOLD_DEFAULT = (("waist_left", "waist_right"), ("shoulder_left", "shoulder_right"))
 
 
+def half_fold_keypoints(category: str) -> tuple[tuple[str, str], tuple[str, str]]:
+    """(grasped keypoints, the keypoints they are laid on) of a category's half fold."""
+    return _HALF_FOLD.get(category, _HALF_FOLD_DEFAULT)
+
+
 def half_fold(env: ClothEnv, lift_m: float = 0.08, settle_steps: int = 10) -> list[Observation]:
     """Grasp both bottom corners, carry them over to the top corners, lay them down, let go, settle."""
-    grasped, targets = _HALF_FOLD.get(env.garment.category, _HALF_FOLD_DEFAULT)
+    grasped, targets = half_fold_keypoints(env.garment.category)
     kp = env.keypoints()
     grasp = [kp[n] * (1, 1, 0) + (0, 0, 0.002) for n in grasped]
     place = [kp[n] * (1, 1, 0) + (0, 0, 0.01) for n in targets]

@@ -13,7 +13,7 @@ from stages.simulation.backend import init_taichi
 from stages.simulation.env import ClothEnv, ResetOptions, SimConfig
 from stages.simulation.material import ClothMaterial, MaterialRanges
 from stages.simulation.quality import count_edge_face_crossings, stretch_ratios
-from stages.simulation.scripted import PARK, half_fold, move
+from stages.simulation.scripted import PARK, half_fold, half_fold_keypoints, move
 from tests.conftest import TEMPLATE_NAMES
 
 COARSE = MeshConfig(edge_length_m=0.045)  # ~700 vertices: the same physics, fast enough for hundreds of drops
@@ -97,15 +97,16 @@ def test_closing_on_nothing_grasps_nothing(env):
     assert len(obs.grippers["left"].grasped_vertices) == 0
 
 
-@pytest.mark.parametrize("name", ["tshirt_short", "hoodie"])
+@pytest.mark.parametrize("name", ["tshirt_short", "tshirt_long", "hoodie", "vest", "trousers"])
 def test_half_fold_keeps_layers_apart(env, name):
     mesh = garment(name)
     env.reset(mesh, 0, ResetOptions(perfect=True, settle_steps=5))
     start = env.keypoints()
     frames = half_fold(env)
     x = frames[-1].vertices
-    travelled = frames[-1].keypoints["waist_left"][1] - start["waist_left"][1]
-    assert travelled > 0.8 * (start["shoulder_left"][1] - start["waist_left"][1]), "the hem is carried up to the top"
+    (grasped, _), (target, _) = half_fold_keypoints(mesh.category)
+    travelled = np.linalg.norm((frames[-1].keypoints[grasped] - start[grasped])[:2])
+    assert travelled > 0.8 * np.linalg.norm((start[target] - start[grasped])[:2]), "the hem is carried to the top"
     crossings = count_edge_face_crossings(x, mesh.faces, env._topology(mesh))
     assert crossings <= 0.02 * len(mesh.faces), f"{crossings} edge-face crossings"  # stated tolerance: 2 % of faces
     assert np.percentile(stretch_ratios(x, env._topology(mesh)), 99) < 1.15
