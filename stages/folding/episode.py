@@ -22,7 +22,7 @@ from stages.simulation.env import ClothEnv, Observation, ResetOptions, SimConfig
 from .expert import FoldingExpert, NoiseConfig, miss_offsets, waypoint_action
 from .metric import FoldMetricConfig, aligned_distance
 from .monitor import GraspMonitor, MonitorConfig
-from .plans import PARK_M, MotionConfig, point_of
+from .plans import PARK_M, MotionConfig, assign_grippers
 
 Mode = Literal["perfect", "noised"]
 CORRECT, BAD, UNNOTICED, RECOVERY, RESUMED = 1, 2, 3, 4, 5
@@ -119,7 +119,7 @@ def run_episode(
         if expert.needs_plan:
             offsets = None
             if noised and not recovering:
-                active = tuple(sorted({"left", "right"} & set(_sides(expert, obs))))
+                active = tuple(sorted(assign_grippers(expert.moves[expert.move_index], obs.keypoints)))
                 offsets = miss_offsets(rng, config.noise, active)
             if expert.start_move(obs, offsets) is None:
                 break
@@ -163,14 +163,6 @@ def run_episode(
         weights=(stages_arr != BAD).astype(np.float32), final_vertices=final, failures=failures,
         completed=completed, padded=config.pad_steps,
     )  # fmt: skip
-
-
-def _sides(expert: FoldingExpert, obs: Observation) -> list[str]:
-    """The grippers the next move will use (picks go to grippers by side, as in plan_move)."""
-    picks = expert.moves[expert.move_index].picks
-    if len(picks) == 2:
-        return ["left", "right"]
-    return ["left" if point_of(obs.keypoints, picks[0])[0] <= 0 else "right"]
 
 
 def _release(execute, obs: Observation, motion: MotionConfig) -> Observation:

@@ -103,6 +103,7 @@ _ALIGN_TOP = (_align("shoulder_left", "shoulder_right"), _align("waist_left", "w
 _CUFFS = ("sleeve_left_top|sleeve_left_bottom", "sleeve_right_top|sleeve_right_bottom")
 _ALIGN_SLEEVES = Move("align sleeves", _CUFFS, (Canonical(), Canonical()), drag=True, skip_within_m=0.15)
 
+
 #: Trousers whose waist the leg drag pulled away again (twisted, knotted) are lifted by the leg ends until they
 #: hang free and laid down along the layout, waist first.
 _HANG_BY_LEGS = Move(
@@ -226,6 +227,16 @@ def _rotate(points: np.ndarray, angle: float, about: np.ndarray) -> np.ndarray:
     return (points - about) @ np.array([[c, s], [-s, c]]) + about
 
 
+def assign_grippers(move: Move, keypoints: Mapping[str, np.ndarray]) -> dict[str, str]:
+    """Gripper -> picked keypoint, by side: of two picks the one with the smaller x goes to the left gripper; a
+    single pick goes to the gripper on its side of the table (x <= 0: left)."""
+    picks = [point_of(keypoints, k) for k in move.picks]
+    if len(picks) == 2:
+        order = (0, 1) if picks[0][0] <= picks[1][0] else (1, 0)
+        return {GRIPPERS[i]: move.picks[j] for i, j in enumerate(order)}
+    return {"left" if picks[0][0] <= 0 else "right": move.picks[0]}
+
+
 def plan_move(
     move: Move, keypoints: Mapping[str, np.ndarray], grippers_m: Mapping[str, np.ndarray],
     layout: Mapping[str, np.ndarray], motion: MotionConfig = MotionConfig(), pick_offsets_m=None,
@@ -233,12 +244,7 @@ def plan_move(
     """Waypoints for ``move`` from the current keypoints and gripper positions. Picks go to grippers by side
     (smaller x: left); an idle gripper parks. ``pick_offsets_m`` (gripper -> xyz) shifts grasp points: how the
     noised mode makes grasps miss."""
-    picks = [point_of(keypoints, k) for k in move.picks]
-    if len(picks) == 2:
-        order = (0, 1) if picks[0][0] <= picks[1][0] else (1, 0)
-        assignment = {GRIPPERS[i]: move.picks[j] for i, j in enumerate(order)}
-    else:
-        assignment = {"left" if picks[0][0] <= 0 else "right": move.picks[0]}
+    assignment = assign_grippers(move, keypoints)
     target_of = dict(zip(move.picks, move.targets))
     centre = np.mean([np.asarray(v, float) for v in keypoints.values()], axis=0)
     pick, place = {}, {}

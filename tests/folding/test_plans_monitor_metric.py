@@ -7,8 +7,8 @@ from scipy.spatial.transform import Rotation
 from stages.folding.metric import FoldMetricConfig, aligned_distance
 from stages.folding.monitor import GraspMonitor
 from stages.folding.plans import (
-    STRATEGIES, Canonical, MotionConfig, Move, _reflect, _rigid_2d, _rotate, canonical_layout, needed, plan_move,
-    strategy_for,
+    STRATEGIES, Canonical, MotionConfig, Move, _reflect, _rigid_2d, _rotate, assign_grippers, canonical_layout, needed,
+    plan_move, strategy_for,
 )  # fmt: skip
 from stages.garments import DEFAULT_TEMPLATES_DIR
 from stages.garments.keypoints import DETECTOR_CHANNELS, Category
@@ -146,3 +146,15 @@ def test_metric_is_invariant_to_rigid_motion_and_sensitive_to_a_wrong_fold(tshir
     assert aligned_distance(wrong, v) > FoldMetricConfig().threshold_m
     with pytest.raises(ValueError, match="shape"):
         aligned_distance(v[:-1], v)
+
+
+def test_picks_go_to_grippers_by_side(tshirt):
+    kp = flat_keypoints(tshirt)
+    bottom = next(m for m in STRATEGIES["tshirt"] if m.name == "fold bottom up")
+    assert assign_grippers(bottom, kp) == {"left": "waist_left", "right": "waist_right"}
+    swapped = dict(kp, waist_left=kp["waist_right"], waist_right=kp["waist_left"])
+    assert assign_grippers(bottom, swapped) == {"left": "waist_right", "right": "waist_left"}
+    one = Move("one", ("waist_right",), (Canonical(),))
+    assert assign_grippers(one, kp) == {"right": "waist_right"}
+    assert assign_grippers(one, swapped) == {"left": "waist_right"}
+
