@@ -77,8 +77,8 @@ def needed(move: Move, keypoints: Mapping[str, np.ndarray], layout: Mapping[str,
     return max(gaps) > move.skip_within_m
 
 
-def _align(a: str, b: str) -> Move:
-    return Move(f"align {a} + {b}", (a, b), (Canonical(), Canonical()), drag=True, skip_within_m=0.04)
+def _align(a: str, b: str, skip_within_m: float = 0.04) -> Move:
+    return Move(f"align {a} + {b}", (a, b), (Canonical(), Canonical()), drag=True, skip_within_m=skip_within_m)
 
 
 _BOTTOM_UP = Move("fold bottom up", ("waist_left", "waist_right"), (At("shoulder_left"), At("shoulder_right")))
@@ -104,16 +104,26 @@ _CUFFS = ("sleeve_left_top|sleeve_left_bottom", "sleeve_right_top|sleeve_right_b
 _ALIGN_SLEEVES = Move("align sleeves", _CUFFS, (Canonical(), Canonical()), drag=True, skip_within_m=0.15)
 
 
+def _hang_by(name: str, picks: tuple[str, str], watch: tuple[str, ...]) -> Move:
+    """Lift the garment by ``picks`` until it hangs free and lay it down along the layout: the flattening move
+    for a garment the aligning drags could not straighten (twisted, knotted, folded over on itself), done only
+    when a ``watch``ed keypoint is still more than 15 cm off its place."""
+    return Move(name, picks, (Canonical(), Canonical()), hang=True, skip_within_m=0.15, watch=watch)
+
+
 #: Trousers whose waist the leg drag pulled away again (twisted, knotted) are lifted by the leg ends until they
 #: hang free and laid down along the layout, waist first.
-_HANG_BY_LEGS = Move(
-    "hang by the legs", ("leg_left_outer", "leg_right_outer"), (Canonical(), Canonical()), hang=True,
-    skip_within_m=0.15, watch=("waist_left", "waist_right"),
-)  # fmt: skip
+_HANG_BY_LEGS = _hang_by("hang by the legs", ("leg_left_outer", "leg_right_outer"), ("waist_left", "waist_right"))
+#: T-shirts whose shoulders the waist drag pulled away (the body lay folded over or turned beyond the shoulders),
+#: or whose waist is still off, hang by the shoulders and are laid down body last; a waist the lay-down left
+#: over 15 cm off (only then: otherwise the hang was not needed) is dragged straight again.
+_CORNERS = ("shoulder_left", "shoulder_right", "waist_left", "waist_right")
+_HANG_BY_SHOULDERS = _hang_by("hang by the shoulders", ("shoulder_left", "shoulder_right"), _CORNERS)
+_FLATTEN_TOP = (_HANG_BY_SHOULDERS, _align("waist_left", "waist_right", skip_within_m=0.15))
 
 STRATEGIES: Mapping[str, tuple[Move, ...]] = {
-    "tshirt": (*_ALIGN_TOP, _ALIGN_SLEEVES, _sleeves(0.08), _BOTTOM_UP),
-    "tshirt_lr": (*_ALIGN_TOP, _ALIGN_SLEEVES, _sleeves(0.08), _LEFT_TO_RIGHT),
+    "tshirt": (*_ALIGN_TOP, *_FLATTEN_TOP, _ALIGN_SLEEVES, _sleeves(0.08), _BOTTOM_UP),
+    "tshirt_lr": (*_ALIGN_TOP, *_FLATTEN_TOP, _ALIGN_SLEEVES, _sleeves(0.08), _LEFT_TO_RIGHT),
     "hoodie": (*_ALIGN_TOP, _sleeves(0.08), _BOTTOM_UP),
     "vest": (*_ALIGN_TOP, _BOTTOM_UP),
     "trousers": (

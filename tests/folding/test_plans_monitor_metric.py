@@ -158,3 +158,26 @@ def test_picks_go_to_grippers_by_side(tshirt):
     assert assign_grippers(one, kp) == {"right": "waist_right"}
     assert assign_grippers(one, swapped) == {"left": "waist_right"}
 
+
+def test_shoulder_hang_flattens_a_folded_over_tshirt_only(tshirt):
+    layout = canonical_layout(tshirt, False)
+    flat = flat_keypoints(tshirt)
+    hang = next(m for m in STRATEGIES["tshirt"] if m.hang)
+    assert hang.picks == ("shoulder_left", "shoulder_right")
+    assert not needed(hang, flat, layout)  # a no-op from the flat start
+    # the body folded over beyond the shoulders: the waist lies above the shoulders, shoulders in place
+    folded = dict(flat)
+    for side in ("left", "right"):
+        w = flat[f"waist_{side}"]
+        folded[f"waist_{side}"] = w + (0, 2 * (flat[f"shoulder_{side}"][1] - w[1]), 0.01)
+    assert needed(hang, folded, layout)
+    grippers = {"left": np.array([0.0, 0.0, 0.35]), "right": np.array([0.0, 0.0, 0.35])}
+    plan = plan_move(hang, folded, grippers, layout, MOTION)
+    pts = np.array([[w.positions[g] for g in ("left", "right")] for w in plan.waypoints])
+    length = max(v[1] for v in layout.values()) - min(v[1] for v in layout.values())
+    assert pts[..., 2].max() >= length  # hangs free before it is laid down
+    # the waist re-align after it is skipped unless the waist is still far off (only after a hang)
+    realign = STRATEGIES["tshirt"][STRATEGIES["tshirt"].index(hang) + 1]
+    assert realign.picks == ("waist_left", "waist_right") and realign.skip_within_m == hang.skip_within_m
+    assert not needed(realign, flat, layout) and needed(realign, folded, layout)
+
