@@ -77,8 +77,8 @@ def needed(move: Move, keypoints: Mapping[str, np.ndarray], layout: Mapping[str,
     return max(gaps) > move.skip_within_m
 
 
-def _align(a: str, b: str) -> Move:
-    return Move(f"align {a} + {b}", (a, b), (Canonical(), Canonical()), drag=True, skip_within_m=0.04)
+def _align(a: str, b: str, skip_within_m: float = 0.04) -> Move:
+    return Move(f"align {a} + {b}", (a, b), (Canonical(), Canonical()), drag=True, skip_within_m=skip_within_m)
 
 
 _BOTTOM_UP = Move("fold bottom up", ("waist_left", "waist_right"), (At("shoulder_left"), At("shoulder_right")))
@@ -103,16 +103,27 @@ _ALIGN_TOP = (_align("shoulder_left", "shoulder_right"), _align("waist_left", "w
 _CUFFS = ("sleeve_left_top|sleeve_left_bottom", "sleeve_right_top|sleeve_right_bottom")
 _ALIGN_SLEEVES = Move("align sleeves", _CUFFS, (Canonical(), Canonical()), drag=True, skip_within_m=0.15)
 
+
+def _hang_by(name: str, picks: tuple[str, str], watch: tuple[str, ...]) -> Move:
+    """Lift the garment by ``picks`` until it hangs free and lay it down along the layout: the flattening move
+    for a garment the aligning drags could not straighten (twisted, knotted, folded over on itself), done only
+    when a ``watch``ed keypoint is still more than 15 cm off its place."""
+    return Move(name, picks, (Canonical(), Canonical()), hang=True, skip_within_m=0.15, watch=watch)
+
+
 #: Trousers whose waist the leg drag pulled away again (twisted, knotted) are lifted by the leg ends until they
 #: hang free and laid down along the layout, waist first.
-_HANG_BY_LEGS = Move(
-    "hang by the legs", ("leg_left_outer", "leg_right_outer"), (Canonical(), Canonical()), hang=True,
-    skip_within_m=0.15, watch=("waist_left", "waist_right"),
-)  # fmt: skip
+_HANG_BY_LEGS = _hang_by("hang by the legs", ("leg_left_outer", "leg_right_outer"), ("waist_left", "waist_right"))
+#: T-shirts whose shoulders the waist drag pulled away (the body lay folded over or turned beyond the shoulders),
+#: or whose waist is still off, hang by the shoulders and are laid down body last; a waist the lay-down left
+#: over 15 cm off (only then: otherwise the hang was not needed) is dragged straight again.
+_CORNERS = ("shoulder_left", "shoulder_right", "waist_left", "waist_right")
+_HANG_BY_SHOULDERS = _hang_by("hang by the shoulders", ("shoulder_left", "shoulder_right"), _CORNERS)
+_FLATTEN_TOP = (_HANG_BY_SHOULDERS, _align("waist_left", "waist_right", skip_within_m=0.15))
 
 STRATEGIES: Mapping[str, tuple[Move, ...]] = {
-    "tshirt": (*_ALIGN_TOP, _ALIGN_SLEEVES, _sleeves(0.08), _BOTTOM_UP),
-    "tshirt_lr": (*_ALIGN_TOP, _ALIGN_SLEEVES, _sleeves(0.08), _LEFT_TO_RIGHT),
+    "tshirt": (*_ALIGN_TOP, *_FLATTEN_TOP, _ALIGN_SLEEVES, _sleeves(0.08), _BOTTOM_UP),
+    "tshirt_lr": (*_ALIGN_TOP, *_FLATTEN_TOP, _ALIGN_SLEEVES, _sleeves(0.08), _LEFT_TO_RIGHT),
     "hoodie": (*_ALIGN_TOP, _sleeves(0.08), _BOTTOM_UP),
     "vest": (*_ALIGN_TOP, _BOTTOM_UP),
     "trousers": (
@@ -226,6 +237,16 @@ def _rotate(points: np.ndarray, angle: float, about: np.ndarray) -> np.ndarray:
     return (points - about) @ np.array([[c, s], [-s, c]]) + about
 
 
+def assign_grippers(move: Move, keypoints: Mapping[str, np.ndarray]) -> dict[str, str]:
+    """Gripper -> picked keypoint, by side: of two picks the one with the smaller x goes to the left gripper; a
+    single pick goes to the gripper on its side of the table (x <= 0: left)."""
+    picks = [point_of(keypoints, k) for k in move.picks]
+    if len(picks) == 2:
+        order = (0, 1) if picks[0][0] <= picks[1][0] else (1, 0)
+        return {GRIPPERS[i]: move.picks[j] for i, j in enumerate(order)}
+    return {"left" if picks[0][0] <= 0 else "right": move.picks[0]}
+
+
 def plan_move(
     move: Move, keypoints: Mapping[str, np.ndarray], grippers_m: Mapping[str, np.ndarray],
     layout: Mapping[str, np.ndarray], motion: MotionConfig = MotionConfig(), pick_offsets_m=None,
@@ -233,12 +254,7 @@ def plan_move(
     """Waypoints for ``move`` from the current keypoints and gripper positions. Picks go to grippers by side
     (smaller x: left); an idle gripper parks. ``pick_offsets_m`` (gripper -> xyz) shifts grasp points: how the
     noised mode makes grasps miss."""
-    picks = [point_of(keypoints, k) for k in move.picks]
-    if len(picks) == 2:
-        order = (0, 1) if picks[0][0] <= picks[1][0] else (1, 0)
-        assignment = {GRIPPERS[i]: move.picks[j] for i, j in enumerate(order)}
-    else:
-        assignment = {"left" if picks[0][0] <= 0 else "right": move.picks[0]}
+    assignment = assign_grippers(move, keypoints)
     target_of = dict(zip(move.picks, move.targets))
     centre = np.mean([np.asarray(v, float) for v in keypoints.values()], axis=0)
     pick, place = {}, {}

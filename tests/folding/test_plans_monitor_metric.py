@@ -7,8 +7,8 @@ from scipy.spatial.transform import Rotation
 from stages.folding.metric import FoldMetricConfig, aligned_distance
 from stages.folding.monitor import GraspMonitor
 from stages.folding.plans import (
-    STRATEGIES, Canonical, MotionConfig, Move, _reflect, _rigid_2d, _rotate, canonical_layout, needed, plan_move,
-    strategy_for,
+    STRATEGIES, Canonical, MotionConfig, Move, _reflect, _rigid_2d, _rotate, assign_grippers, canonical_layout, needed,
+    plan_move, strategy_for,
 )  # fmt: skip
 from stages.garments import DEFAULT_TEMPLATES_DIR
 from stages.garments.keypoints import DETECTOR_CHANNELS, Category
@@ -146,3 +146,38 @@ def test_metric_is_invariant_to_rigid_motion_and_sensitive_to_a_wrong_fold(tshir
     assert aligned_distance(wrong, v) > FoldMetricConfig().threshold_m
     with pytest.raises(ValueError, match="shape"):
         aligned_distance(v[:-1], v)
+
+
+def test_picks_go_to_grippers_by_side(tshirt):
+    kp = flat_keypoints(tshirt)
+    bottom = next(m for m in STRATEGIES["tshirt"] if m.name == "fold bottom up")
+    assert assign_grippers(bottom, kp) == {"left": "waist_left", "right": "waist_right"}
+    swapped = dict(kp, waist_left=kp["waist_right"], waist_right=kp["waist_left"])
+    assert assign_grippers(bottom, swapped) == {"left": "waist_right", "right": "waist_left"}
+    one = Move("one", ("waist_right",), (Canonical(),))
+    assert assign_grippers(one, kp) == {"right": "waist_right"}
+    assert assign_grippers(one, swapped) == {"left": "waist_right"}
+
+
+def test_shoulder_hang_flattens_a_folded_over_tshirt_only(tshirt):
+    layout = canonical_layout(tshirt, False)
+    flat = flat_keypoints(tshirt)
+    hang = next(m for m in STRATEGIES["tshirt"] if m.hang)
+    assert hang.picks == ("shoulder_left", "shoulder_right")
+    assert not needed(hang, flat, layout)  # a no-op from the flat start
+    # the body folded over beyond the shoulders: the waist lies above the shoulders, shoulders in place
+    folded = dict(flat)
+    for side in ("left", "right"):
+        w = flat[f"waist_{side}"]
+        folded[f"waist_{side}"] = w + (0, 2 * (flat[f"shoulder_{side}"][1] - w[1]), 0.01)
+    assert needed(hang, folded, layout)
+    grippers = {"left": np.array([0.0, 0.0, 0.35]), "right": np.array([0.0, 0.0, 0.35])}
+    plan = plan_move(hang, folded, grippers, layout, MOTION)
+    pts = np.array([[w.positions[g] for g in ("left", "right")] for w in plan.waypoints])
+    length = max(v[1] for v in layout.values()) - min(v[1] for v in layout.values())
+    assert pts[..., 2].max() >= length  # hangs free before it is laid down
+    # the waist re-align after it is skipped unless the waist is still far off (only after a hang)
+    realign = STRATEGIES["tshirt"][STRATEGIES["tshirt"].index(hang) + 1]
+    assert realign.picks == ("waist_left", "waist_right") and realign.skip_within_m == hang.skip_within_m
+    assert not needed(realign, flat, layout) and needed(realign, folded, layout)
+
