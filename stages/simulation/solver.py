@@ -28,6 +28,10 @@ _CELLS_PER_VERTEX = 27  # a vertex's box is at most two cells wide: it spans at 
 _RAW_PER_VERTEX = 32  # room for a vertex's faces that pass the tests before the rest-pose filter
 _HASH_SLOTS = 1 << 16
 _EPS = 1e-9
+# Cloth being folded never moves this fast (grippers are capped far lower, a 20 cm drop lands at 2 m/s); a vertex
+# squeezed between grasped layers can be, and without a cap it feeds the energy back until the step blows up.
+_MAX_SPEED_M_S = 5.0
+_MAX_FACE_CELLS = 8  # per axis; a face at rest size spans 1-3 cells
 
 vec3 = ti.types.vector(3, ti.f32)
 
@@ -310,7 +314,11 @@ class ClothSolver:
                         self.x[i][0], self.x[i][1] = self.x_prev[i][0], self.x_prev[i][1]
                     elif ls > _EPS:
                         self.x[i] -= slide * ti.min(mu_dynamic * depth / ls, 1.0)
-            self.v[i] = (self.x[i] - self.x_prev[i]) / dt
+            velocity = (self.x[i] - self.x_prev[i]) / dt
+            speed = velocity.norm()
+            if speed > _MAX_SPEED_M_S:
+                velocity *= _MAX_SPEED_M_S / speed
+            self.v[i] = velocity
 
     # ---- collision candidates, searched as often as the motion needs ----------------------------------------
     def assume_motion(self, travel_m: float) -> None:
@@ -434,6 +442,7 @@ class ClothSolver:
                 lo_x -= grown
                 hi_x += grown
                 lo, hi = ti.floor(lo_x / cell, ti.i32), ti.floor(hi_x / cell, ti.i32)
+                hi = ti.min(hi, lo + _MAX_FACE_CELLS - 1)  # a torn or non-finite face must not stall the search
                 for qx in range(lo[0], hi[0] + 1):  # plain nested loops: an ndrange divides per cell
                     for qy in range(lo[1], hi[1] + 1):
                         for qz in range(lo[2], hi[2] + 1):

@@ -177,3 +177,20 @@ def test_spawned_workers_each_run_their_own_simulator():
     assert queue.get(timeout=120) is True
     worker.join(timeout=60)
     assert worker.exitcode == 0
+
+
+def test_vertex_speed_is_capped(env):
+    """A vertex flung far faster than cloth moves (as one squeezed between grasped layers can be) is slowed to
+    the cap instead of feeding energy back into the step until it blows up."""
+    from stages.simulation.solver import _MAX_SPEED_M_S
+
+    mesh = garment("tshirt_short")
+    env.reset(mesh, 0, ResetOptions(perfect=True, settle_steps=0))
+    n = len(mesh.vertices)
+    flung = np.zeros((env.solver.v.shape[0], 3), np.float32)
+    flung[:n] = (0.0, 0.0, 40.0)
+    env.solver.v.from_numpy(flung)
+    obs = env.step(make_action(PARK, False, PARK, False))
+    speeds = np.linalg.norm(env.solver.velocities()[:n], axis=1)
+    assert np.isfinite(obs.vertices).all()
+    assert speeds.max() <= _MAX_SPEED_M_S * 1.001 and speeds.max() > 0.5 * _MAX_SPEED_M_S
