@@ -28,10 +28,7 @@ _CELLS_PER_VERTEX = 27  # a vertex's box is at most two cells wide: it spans at 
 _RAW_PER_VERTEX = 32  # room for a vertex's faces that pass the tests before the rest-pose filter
 _HASH_SLOTS = 1 << 16
 _EPS = 1e-9
-# Cloth being folded never moves this fast (grippers are capped far lower, a 20 cm drop lands at 2 m/s); a vertex
-# squeezed between grasped layers can be, and without a cap it feeds the energy back until the step blows up.
-_MAX_SPEED_M_S = 5.0
-_MAX_FACE_CELLS = 8  # per axis; a face at rest size spans 1-3 cells
+_MAX_FACE_CELLS = 8  # per axis: a face near its rest size spans at most 4
 
 vec3 = ti.types.vector(3, ti.f32)
 
@@ -314,11 +311,7 @@ class ClothSolver:
                         self.x[i][0], self.x[i][1] = self.x_prev[i][0], self.x_prev[i][1]
                     elif ls > _EPS:
                         self.x[i] -= slide * ti.min(mu_dynamic * depth / ls, 1.0)
-            velocity = (self.x[i] - self.x_prev[i]) / dt
-            speed = velocity.norm()
-            if speed > _MAX_SPEED_M_S:
-                velocity *= _MAX_SPEED_M_S / speed
-            self.v[i] = velocity
+            self.v[i] = (self.x[i] - self.x_prev[i]) / dt
 
     # ---- collision candidates, searched as often as the motion needs ----------------------------------------
     def assume_motion(self, travel_m: float) -> None:

@@ -179,18 +179,28 @@ def test_spawned_workers_each_run_their_own_simulator():
     assert worker.exitcode == 0
 
 
-def test_vertex_speed_is_capped(env):
-    """A vertex flung far faster than cloth moves (as one squeezed between grasped layers can be) is slowed to
-    the cap instead of feeding energy back into the step until it blows up."""
-    from stages.simulation.solver import _MAX_SPEED_M_S
 
-    mesh = garment("tshirt_short")
-    env.reset(mesh, 0, ResetOptions(perfect=True, settle_steps=0))
-    n = len(mesh.vertices)
-    flung = np.zeros((env.solver.v.shape[0], 3), np.float32)
-    flung[:n] = (0.0, 0.0, 40.0)
-    env.solver.v.from_numpy(flung)
-    obs = env.step(make_action(PARK, False, PARK, False))
-    speeds = np.linalg.norm(env.solver.velocities()[:n], axis=1)
-    assert np.isfinite(obs.vertices).all()
-    assert speeds.max() <= _MAX_SPEED_M_S * 1.001 and speeds.max() > 0.5 * _MAX_SPEED_M_S
+
+def _trousers_start_7(queue):
+    from stages.folding.episode import DEMO_SIM, EpisodeConfig, run_episode
+    from stages.garments.generate import garment_seed
+
+    env = ClothEnv(DEMO_SIM)
+    episode = run_episode(env, garment("trousers", garment_seed(0, 7)), 107, EpisodeConfig(mode="perfect"))
+    queue.put(bool(np.isfinite(episode.final_vertices).all()))
+
+
+@pytest.mark.slow
+def test_a_blown_up_fold_does_not_stall_the_collision_search():
+    """Trousers start 7 squeezes free vertices between grasped layers until a step blows up; its search then ran
+    over millions of cells for minutes. With a face's search range capped the episode ends in about a minute.
+    Run in a worker so that a regression fails here instead of hanging the run."""
+    context = multiprocessing.get_context("spawn")
+    queue = context.Queue()
+    worker = context.Process(target=_trousers_start_7, args=(queue,))
+    worker.start()
+    try:
+        assert queue.get(timeout=600) is True
+    finally:
+        worker.kill()
+        worker.join()
