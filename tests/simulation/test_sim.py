@@ -179,8 +179,6 @@ def test_spawned_workers_each_run_their_own_simulator():
     assert worker.exitcode == 0
 
 
-
-
 def _trousers_start_7(queue):
     from stages.folding.episode import DEMO_SIM, EpisodeConfig, run_episode
     from stages.garments.generate import garment_seed
