@@ -18,7 +18,7 @@ import moderngl
 import numpy as np
 import scipy.sparse as sp
 from PIL import Image
-from scipy.sparse.csgraph import dijkstra
+from scipy.spatial import cKDTree
 
 from stages.garments.mesh import GarmentMesh
 
@@ -182,19 +182,17 @@ def gripper_geometry(grippers: Sequence[GripperPose]) -> np.ndarray:
 
 
 def two_sided_faces(mesh: GarmentMesh, within_m: float) -> np.ndarray:
-    """Per face, whether its inside can show: a corner within ``within_m`` (along the rest-shape edges) of an
-    open edge (an edge of one face only: the welded garment is closed except at its openings), or a face of a
-    part small enough to lie open, every point of it within twice that of an opening (a hood, a short sleeve)."""
+    """Per face, whether its inside can show: a corner within ``within_m`` of an open edge (an edge of one face
+    only: the welded garment is closed except at its openings) in the flat rest layout, where what lies under an
+    opening is near it, or a face of a part small enough to lie open, every point of it within twice that of an
+    opening (a hood, a short sleeve)."""
     faces = mesh.faces
     edges = np.sort(np.concatenate([faces[:, [0, 1]], faces[:, [1, 2]], faces[:, [2, 0]]]), axis=1)
     edges, uses = np.unique(edges, axis=0, return_counts=True)
     open_vertices = np.unique(edges[uses == 1])
     if len(open_vertices) == 0:
         return np.zeros(len(faces), bool)
-    length = np.linalg.norm(mesh.vertices[edges[:, 0]] - mesh.vertices[edges[:, 1]], axis=1)
-    n = len(mesh.vertices)
-    graph = sp.csr_matrix((length, (edges[:, 0], edges[:, 1])), shape=(n, n))
-    corner_m = dijkstra(graph, directed=False, indices=open_vertices, min_only=True)[faces]
+    corner_m = cKDTree(mesh.vertices[open_vertices]).query(mesh.vertices)[0][faces]
     two_sided = (corner_m < within_m).any(axis=1)
     face_far_m = corner_m.max(axis=1)
     for part in np.unique(mesh.face_part):

@@ -90,9 +90,9 @@ class Scene:
     light: Light = field(default_factory=Light)
     gripper_colour: RGB = (0.15, 0.15, 0.17)
     inside_shade: float = 0.8  # the inner side of the fabric (seen through openings) is a bit darker
-    # The fabric's inside can only be seen through an opening (neck, cuffs, hem): faces farther than this along
-    # the cloth from every open edge are drawn one-sided, which spares llvmpipe most of the hidden layer's
-    # triangles. None: every face two-sided.
+    # The fabric's inside can only be seen through an opening (neck, cuffs, hem): faces farther than this from
+    # every open edge in the flat rest layout are drawn one-sided, which spares llvmpipe most of the hidden
+    # layer's triangles. None: every face two-sided.
     inside_visible_within_m: float | None = 0.1
     # Skip every triangle whose outside faces away from the camera, near openings too: the inside seen through
     # them is lost. Halves the triangles.
