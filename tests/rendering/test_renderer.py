@@ -228,14 +228,20 @@ def test_two_sided_faces_are_those_whose_inside_can_show():
     assert two_sided_faces(square(0.3, 0.0), 0.1).all()  # one layer: every edge open, one small part
 
 
-def test_one_sided_faces_change_nothing_on_a_flat_garment():
-    mesh = synthesize_mesh(load_template(DEFAULT_TEMPLATES_DIR / "tshirt_short.yaml"), 3, MeshConfig(edge_length_m=0.04))
+@pytest.mark.parametrize("template", ["tshirt_short", "hoodie"])
+def test_one_sided_faces_change_nothing_on_a_flat_garment(template):
+    """Under a hoodie's hood the body's inside shows through the neck, 10+ cm from the hood's opening along the
+    cloth but near it in the flat layout: it stays two-sided (measured along the cloth, 50 pixels went missing)."""
+    from stages.rendering import head_camera
+
+    mesh = synthesize_mesh(load_template(DEFAULT_TEMPLATES_DIR / f"{template}.yaml"), 0, MeshConfig())
+    resting = mesh.vertices + (0, 0, 0.003 - mesh.vertices[:, 2].min())
     outs = []
     for within in (0.1, None):
-        with Renderer(top_camera(320, 240), Scene(inside_visible_within_m=within)) as r:
+        with Renderer(head_camera(320, 240), Scene(inside_visible_within_m=within)) as r:
             r.set_garment(mesh, split_atlas(256))
-            outs.append(r.render(mesh.vertices + (0, 0, 0.05)))
-    np.testing.assert_array_equal(outs[0].mask, outs[1].mask)
-    assert (np.abs(outs[0].rgb.astype(int) - outs[1].rgb.astype(int)).max(axis=2) > 8).mean() < 0.002
+            outs.append(r.render(resting))
+    assert (outs[0].mask != outs[1].mask).sum() <= 3
+    assert (np.abs(outs[0].rgb.astype(int) - outs[1].rgb.astype(int)).max(axis=2) > 8).sum() <= 3
     with pytest.raises(ValueError, match="inside_visible_within_m"):
         Scene(inside_visible_within_m=0.0)
