@@ -310,7 +310,9 @@ def plan_move(
 def _by_arc_length(paths: dict[str, np.ndarray], step_m: float) -> list[dict[str, np.ndarray]]:
     """Resample dense, simultaneous paths (gripper -> (N, 3)) so that no gripper moves more than ``step_m``
     per step, all arriving together; the first dense point (the current position) is dropped."""
-    lengths = {g: np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(p, axis=0), axis=1))]) for g, p in paths.items()}
+    lengths = {
+        g: np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(p, axis=0), axis=1))]) for g, p in paths.items()
+    }
     n = max(1, int(np.ceil(max(l[-1] for l in lengths.values()) / step_m)))
     out = []
     for i in range(1, n + 1):
@@ -331,16 +333,21 @@ def _arc(plan, here, closed, active, pick, place, motion: MotionConfig) -> None:
     height = motion.lift_for(distance)
     u = np.linspace(0.0, 1.0, _DENSE)[:, None]
     paths = {g: pick[g] + (place[g] - pick[g]) * u + np.outer(np.sin(np.pi * u), (0, 0, height)) for g in active}
-    for point in _by_arc_length(paths, motion.step_m):
+    _carry(plan, here, closed, paths, motion.step_m)
+
+
+def _carry(plan, here, closed, paths: dict[str, np.ndarray], step_m: float) -> None:
+    """Follow dense simultaneous paths (gripper -> (N, 3)), resampled by arc length, as carry waypoints."""
+    for point in _by_arc_length(paths, step_m):
         here.update(point)
         plan.waypoints.append(Waypoint({g: here[g].copy() for g in here}, dict(closed), "carry"))
 
 
-def _drag(plan, here, closed, active, pick, place, motion: MotionConfig) -> None:
-    """Carry the picked pair low over the table by an interpolated rigid motion (rotate and translate
-    together, so the garment turns instead of bunching), ending on the exact targets."""
+def _rigid_paths(active, pick, dst_xy: Mapping[str, np.ndarray], z_at) -> dict[str, np.ndarray]:
+    """Dense paths moving the picked points onto ``dst_xy`` by an interpolated rigid motion in the table plane
+    (rotate and translate together, so the garment turns instead of bunching), at height ``z_at(g, u)``."""
     src = np.array([pick[g][:2] for g in active])
-    dst = np.array([place[g][:2] for g in active])
+    dst = np.array([dst_xy[g] for g in active])
     angle, shift = _rigid_2d(src, dst) if len(active) == 2 else (0.0, dst[0] - src[0])
     centre = src.mean(axis=0)
     residual = dst - (_rotate(src, angle, centre) + shift)  # what a rigid motion cannot do (stretching flat)
@@ -348,11 +355,18 @@ def _drag(plan, here, closed, active, pick, place, motion: MotionConfig) -> None
     for i, u in enumerate(np.linspace(0.0, 1.0, _DENSE)):
         moved = _rotate(src, angle * u, centre) + shift * u + residual * u
         for k, g in enumerate(active):
-            z = pick[g][2] + (place[g][2] - pick[g][2]) * u + motion.drag_lift_m * np.sin(np.pi * u)
-            paths[g][i] = (*moved[k], z)
-    for point in _by_arc_length(paths, motion.step_m):
-        here.update(point)
-        plan.waypoints.append(Waypoint({g: here[g].copy() for g in here}, dict(closed), "carry"))
+            paths[g][i] = (*moved[k], z_at(g, u))
+    return paths
+
+
+def _drag(plan, here, closed, active, pick, place, motion: MotionConfig) -> None:
+    """Carry the picked pair low over the table by an interpolated rigid motion, ending on the exact targets."""
+
+    def z_at(g, u):
+        return pick[g][2] + (place[g][2] - pick[g][2]) * u + motion.drag_lift_m * np.sin(np.pi * u)
+
+    paths = _rigid_paths(active, pick, {g: place[g][:2] for g in active}, z_at)
+    _carry(plan, here, closed, paths, motion.step_m)
 
 
 def _hang(plan, here, closed, active, pick, place, motion: MotionConfig, layout) -> None:
@@ -365,24 +379,13 @@ def _hang(plan, here, closed, active, pick, place, motion: MotionConfig, layout)
     side = -1.0 if mean_y >= float(ys.mean()) else 1.0
     height = float(ys.max() - ys.min()) + motion.hang_clear_m
     above = {g: np.array([place[g][0], place[g][1] + side * height, height]) for g in active}
-    src = np.array([pick[g][:2] for g in active])
-    dst = np.array([above[g][:2] for g in active])
-    angle, shift = _rigid_2d(src, dst) if len(active) == 2 else (0.0, dst[0] - src[0])
-    centre = src.mean(axis=0)
-    residual = dst - (_rotate(src, angle, centre) + shift)
-    lift = {g: np.zeros((_DENSE, 3)) for g in active}
-    for i, u in enumerate(np.linspace(0.0, 1.0, _DENSE)):
-        moved = _rotate(src, angle * u, centre) + shift * u + residual * u
-        for k, g in enumerate(active):
-            z = pick[g][2] + (height - pick[g][2]) * min(1.0, 2.0 * u)  # rise first, then carry over
-            lift[g][i] = (*moved[k], z)
-    for point in _by_arc_length(lift, motion.step_m):
-        here.update(point)
-        plan.waypoints.append(Waypoint({g: here[g].copy() for g in here}, dict(closed), "carry"))
+
+    def z_at(g, u):
+        return pick[g][2] + (height - pick[g][2]) * min(1.0, 2.0 * u)  # rise first, then carry over
+
+    _carry(plan, here, closed, _rigid_paths(active, pick, {g: above[g][:2] for g in active}, z_at), motion.step_m)
     for _ in range(motion.hang_wait_steps):
         plan.waypoints.append(Waypoint({g: here[g].copy() for g in here}, dict(closed), "carry"))
     u = np.linspace(0.0, 1.0, _DENSE)[:, None]
     down = {g: above[g] + (place[g] - above[g]) * u for g in active}
-    for point in _by_arc_length(down, motion.step_m):
-        here.update(point)
-        plan.waypoints.append(Waypoint({g: here[g].copy() for g in here}, dict(closed), "carry"))
+    _carry(plan, here, closed, down, motion.step_m)
