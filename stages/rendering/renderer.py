@@ -182,17 +182,14 @@ def gripper_geometry(grippers: Sequence[GripperPose]) -> np.ndarray:
 
 
 def two_sided_faces(mesh: GarmentMesh, within_m: float) -> np.ndarray:
-    """Per face, whether its inside can show: a corner within ``within_m`` of an open edge (an edge of one face
-    only: the welded garment is closed except at its openings) in the flat rest layout, where what lies under an
-    opening is near it, or a face of a part small enough to lie open, every point of it within twice that of an
-    opening (a hood, a short sleeve)."""
-    faces = mesh.faces
-    edges = np.sort(np.concatenate([faces[:, [0, 1]], faces[:, [1, 2]], faces[:, [2, 0]]]), axis=1)
-    edges, uses = np.unique(edges, axis=0, return_counts=True)
-    open_vertices = np.unique(edges[uses == 1])
+    """Per face, whether its inside can show: a corner within ``within_m`` of an opening (``mesh.open_edges``: the
+    welded garment is closed elsewhere) in the flat rest layout, where what lies under an opening is near it, or
+    a face of a part small enough to lie open, every point of it within twice that of an opening (a hood, a short
+    sleeve)."""
+    open_vertices = np.unique(mesh.open_edges)
     if len(open_vertices) == 0:
-        return np.zeros(len(faces), bool)
-    corner_m = cKDTree(mesh.vertices[open_vertices]).query(mesh.vertices)[0][faces]
+        return np.zeros(len(mesh.faces), bool)
+    corner_m = cKDTree(mesh.vertices[open_vertices]).query(mesh.vertices)[0][mesh.faces]
     two_sided = (corner_m < within_m).any(axis=1)
     face_far_m = corner_m.max(axis=1)
     for part in np.unique(mesh.face_part):
@@ -387,13 +384,14 @@ class Renderer:
                 raise ValueError(f"render: vertices_m has shape {verts.shape}, the garment {self._mesh.vertices.shape}")
             self._garment_positions.write(np.take(verts, self._corner_vertex, axis=0))
             self._garment_normals.write(self._normals(verts))
-            split = 3 * len(self._mesh.faces) if self.scene.cull_inside else self._one_sided_indices
+            indices = 3 * len(self._mesh.faces)
+            split = indices if self.scene.cull_inside else self._one_sided_indices
             self.ctx.enable(moderngl.CULL_FACE)
             self._draw(self._garment_vao, self._garment_texture, _GARMENT_MASK, self.scene.inside_shade, count=split)
             self.ctx.disable(moderngl.CULL_FACE)
-            if split < 3 * len(self._mesh.faces):
+            if split < indices:
                 self._draw(self._garment_vao, self._garment_texture, _GARMENT_MASK, self.scene.inside_shade,
-                           count=3 * len(self._mesh.faces) - split, first=split)  # fmt: skip
+                           count=indices - split, first=split)  # fmt: skip
         if grippers:
             poses = tuple(grippers)
             if poses != self._gripper_poses:

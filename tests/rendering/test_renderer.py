@@ -29,6 +29,7 @@ def square(half_m: float, z_m: float, two_layers: bool = False, uv_half: str = "
         quad = np.array([[0, 1, 2], [0, 2, 3]]) + 4 * i
         faces += (quad if layer == FRONT else quad[:, ::-1]).tolist()
         face_layer += [layer, layer]
+    open_edges = [(4 * i + a, 4 * i + (a + 1) % 4) for i in range(len(layers)) for a in range(4)]  # open all round
     u0 = 0.0 if uv_half == "front" else 0.5
     uv = np.array([[u0, 0], [u0 + 0.5, 0], [u0 + 0.5, 1], [u0, 1]] * len(layers), np.float32)
     n = len(vertices)
@@ -37,7 +38,7 @@ def square(half_m: float, z_m: float, two_layers: bool = False, uv_half: str = "
         face_layer=np.array(face_layer, np.int8), face_part=np.zeros(len(faces), np.int16),
         vertex_layer=np.ones(n, np.int8), vertex_part=np.zeros(n, np.int16), uv=uv,
         face_uv=np.array(faces, np.int32), part_names=("body",), keypoints_xy={}, keypoint_vertices={},
-        seam_edges=np.zeros((0, 2), np.int32), open_edges=np.zeros((0, 2), np.int32),
+        seam_edges=np.zeros((0, 2), np.int32), open_edges=np.array(open_edges, np.int32),
     )  # fmt: skip
 
 
@@ -136,7 +137,9 @@ def test_grippers_are_drawn_outside_the_mask(renderer):
 
 
 def test_garment_render_and_keypoint_visibility():
-    mesh = synthesize_mesh(load_template(DEFAULT_TEMPLATES_DIR / "tshirt_short.yaml"), 3, MeshConfig(edge_length_m=0.04))
+    mesh = synthesize_mesh(
+        load_template(DEFAULT_TEMPLATES_DIR / "tshirt_short.yaml"), 3, MeshConfig(edge_length_m=0.04)
+    )
     with Renderer(top_camera(320, 240)) as r:
         r.set_garment(mesh, split_atlas(256))
         lifted = mesh.vertices + (0, 0, 0.05)
