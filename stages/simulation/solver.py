@@ -2,8 +2,8 @@
 
 Per substep: predict (gravity, damping; grasped vertices follow their gripper) -> distance constraints
 (stretch/shear on edges, distance-2 bending), Gauss-Seidel by colour -> vertex-triangle self-collision against
-candidates from a spatial hash of vertices, searched as often as the motion needs (rest-pose neighbours filtered
-out) -> table contact with static/dynamic friction -> velocities from positions. On the CPU a control step (its
+candidates from a grid of the vertices' paths, searched as often as the motion needs (rest-pose neighbours
+filtered out) -> table contact with static/dynamic friction -> velocities from positions. On the CPU a control step (its
 substeps and searches) is one kernel launch.
 
 On the CPU all loops run serially: on this 2-core CPU a Taichi parallel loop costs about 50 us to start, more than the
@@ -24,9 +24,12 @@ _SERIAL = current_backend() == "cpu"  # GPUs run every loop in parallel (colours
 
 CANDIDATES_PER_VERTEX = 12
 _MAX_RING = 48  # average size of a vertex's 2-ring neighbourhood we have room for (about 19 on our meshes)
-_CELLS_PER_VERTEX = 27  # a vertex's box is at most two cells wide: it spans at most 3 cells per axis
+_CELLS_PER_VERTEX = 64  # a vertex's box spans at most 5 x 3 x 3 cells (see _GRID_CELL_SHAPE)
 _RAW_PER_VERTEX = 32  # room for a vertex's faces that pass the tests before the rest-pose filter
-_HASH_SLOTS = 1 << 16
+_GRID_CELLS = 1 << 16  # most cells of the collision grid (coarser cells when a garment's bounds need more)
+# A grid cell, in units of the search's cell size: half as long along x (the rows a face scans), where it costs no
+# extra lookups, so that a row holds fewer vertices that are not near the face (about 5 % faster than cubes)
+_GRID_CELL_SHAPE = (0.5, 1.0, 1.0)
 _EPS = 1e-9
 _MAX_FACE_CELLS = 8  # per axis: a face near its rest size spans at most 4
 
@@ -34,9 +37,17 @@ vec3 = ti.types.vector(3, ti.f32)
 
 
 @ti.func
-def _cell_hash(c, slots):
-    h = (c[0] * 73856093) ^ (c[1] * 19349663) ^ (c[2] * 83492791)
-    return h & (slots - 1)
+def _grid_cells(lo, hi, size):
+    """At least the number of cells of this size that a grid over the box from lo to hi needs."""
+    extent = (hi - lo) / size + 2.0
+    return extent[0] * extent[1] * extent[2]
+
+
+@ti.func
+def _linear(q, origin, dims):
+    """A grid cell's index, x fastest."""
+    r = q - origin
+    return r[0] + dims[0] * (r[1] + dims[1] * r[2])
 
 
 @ti.func
@@ -75,10 +86,14 @@ class ClothSolver:
         self.compliance = ti.field(ti.f32, C)
         self.colour_start = ti.field(ti.i32, MAX_COLOURS + 1)
         self.face = ti.Vector.field(3, ti.i32, F)
-        self.slot_count = ti.field(ti.i32, _HASH_SLOTS)
-        self.slot_start = ti.field(ti.i32, _HASH_SLOTS + 1)
-        self.slot_fill = ti.field(ti.i32, _HASH_SLOTS)
+        self.cell_count = ti.field(ti.i32, 2 * _GRID_CELLS)  # the grid's cells: active vertices', then still ones'
+        self.cell_start = ti.field(ti.i32, 2 * _GRID_CELLS + 1)
+        self.cell_fill = ti.field(ti.i32, 2 * _GRID_CELLS)
+        self.box_lo = ti.Vector.field(3, ti.f32, V)  # a vertex's path box until the next search
+        self.box_hi = ti.Vector.field(3, ti.f32, V)
         self.hashed = ti.field(ti.i32, V * _CELLS_PER_VERTEX)  # vertex ids by cell
+        # their cell's x index * 8 + bits for whether it is the first cell of their box along x, y, z
+        self.hashed_code = ti.field(ti.i32, V * _CELLS_PER_VERTEX)
         self.hashed_lo = ti.Vector.field(3, ti.f32, V * _CELLS_PER_VERTEX)  # their path's box
         self.hashed_hi = ti.Vector.field(3, ti.f32, V * _CELLS_PER_VERTEX)
         self.x_step = ti.Vector.field(3, ti.f32, V)  # positions at the start of the control step
@@ -91,7 +106,6 @@ class ClothSolver:
         self.n_raw = ti.field(ti.i32, V)
         self.x_ref = ti.Vector.field(3, ti.f32, V)  # where the vertex was when it was last active
         self.active = ti.field(ti.i32, V)  # may have moved since: its pairs are searched again
-        self.slot_active = ti.field(ti.i32, _HASH_SLOTS)  # how many of a slot's vertices (the first ones) are
         self.previous_distance = ti.field(ti.f32, (V, K))
         self.candidate = ti.field(ti.i32, (V, K))
         self.candidate_distance = ti.field(ti.f32, (V, K))
@@ -139,10 +153,23 @@ class ClothSolver:
         self.x_ref.fill(np.inf)  # every vertex is active at the first search
 
     def positions(self) -> np.ndarray:
-        return self.x.to_numpy()[: self.n_vertices].astype(np.float64)
+        return self._read_vectors(self.x)
 
     def velocities(self) -> np.ndarray:
-        return self.v.to_numpy()[: self.n_vertices].astype(np.float64)
+        return self._read_vectors(self.v)
+
+    def _read_vectors(self, field) -> np.ndarray:
+        """The loaded garment's rows of a per-vertex vector field (``to_numpy`` would copy the whole capacity)."""
+        out = np.empty((self.n_vertices, 3), np.float64)
+        self._copy_rows(field, self.n_vertices, out)
+        return out
+
+    @ti.kernel
+    def _copy_rows(self, field: ti.template(), n: ti.i32, out: ti.types.ndarray(dtype=ti.f64, ndim=2)):
+        ti.loop_config(serialize=_SERIAL)
+        for i in range(n):
+            for d in ti.static(range(3)):
+                out[i, d] = field[i][d]
 
     def grasped_mask(self) -> np.ndarray:
         """Per vertex: 1 while held by a gripper."""
@@ -173,9 +200,8 @@ class ClothSolver:
         """
         every = max(1, substeps // searches)
         cell = max(cell, 0.5 * max_reach)  # a vertex's box is at most two cells wide: it spans at most 3 per axis
-        slots = min(_HASH_SLOTS, 1 << max(1, 2 * self.n_vertices - 1).bit_length())  # a power of two >= 2n
         args = (self.n_vertices, self.n_faces, dt, substeps, every, damping_factor, gravity, *starts, *ends,
-                thickness, int(self_collision), mu_static, mu_dynamic, cell, still, max_reach, slots)  # fmt: skip
+                thickness, int(self_collision), mu_static, mu_dynamic, cell, still, max_reach)  # fmt: skip
         if _SERIAL:
             return self._step_serial(*args)
         return self._step_parallel(*args)
@@ -184,13 +210,13 @@ class ClothSolver:
     def _step_serial(self, n: ti.i32, n_faces: ti.i32, dt: ti.f32, substeps: ti.i32, every: ti.i32,
                      damping_factor: ti.f32, gravity: ti.f32, left0: vec3, right0: vec3, left1: vec3, right1: vec3,
                      thickness: ti.f32, self_collision: ti.i32, mu_static: ti.f32, mu_dynamic: ti.f32, cell: ti.f32,
-                     still: ti.f32, max_reach: ti.f32, slots: ti.i32) -> ti.f32:  # fmt: skip
+                     still: ti.f32, max_reach: ti.f32) -> ti.f32:  # fmt: skip
         self._begin_step(n, left1 - left0, right1 - right0)
         ti.loop_config(serialize=True)
         for s in range(substeps):
             if self_collision != 0 and s % every == 0:
                 if self._mark_active(n, every / substeps, still, 0.5 * max_reach, 0.25 * max_reach) > 0:
-                    self._find_candidates(n, n_faces, cell, thickness, max_reach, slots)
+                    self._find_candidates(n, n_faces, cell, thickness, max_reach)
             u = (s + 1) / substeps
             self._substep(n, dt, damping_factor, gravity, left0 + u * (left1 - left0), right0 + u * (right1 - right0),
                           thickness, self_collision, mu_static, mu_dynamic)  # fmt: skip
@@ -198,13 +224,13 @@ class ClothSolver:
         return largest
 
     def _step_parallel(self, n, n_faces, dt, substeps, every, damping_factor, gravity, left0, right0, left1, right1,
-                       thickness, self_collision, mu_static, mu_dynamic, cell, still, max_reach, slots) -> float:  # fmt: skip
+                       thickness, self_collision, mu_static, mu_dynamic, cell, still, max_reach) -> float:  # fmt: skip
         """The same as :meth:`_step_serial`, one kernel per phase so that each phase's loops run in parallel."""
         self._begin_step_kernel(n, left1 - left0, right1 - right0)
         for s in range(substeps):
             if self_collision and s % every == 0:
                 if self._mark_active_kernel(n, every / substeps, still, 0.5 * max_reach, 0.25 * max_reach) > 0:
-                    self._find_candidates_kernel(n, n_faces, cell, thickness, max_reach, slots)
+                    self._find_candidates_kernel(n, n_faces, cell, thickness, max_reach)
             u = (s + 1) / substeps
             self._substep_kernel(n, dt, damping_factor, gravity, left0 + u * (left1 - left0),
                                  right0 + u * (right1 - right0), thickness, self_collision, mu_static, mu_dynamic)  # fmt: skip
@@ -222,8 +248,8 @@ class ClothSolver:
 
     @ti.kernel
     def _find_candidates_kernel(self, n: ti.i32, n_faces: ti.i32, cell: ti.f32, thickness: ti.f32,
-                                max_reach: ti.f32, slots: ti.i32):  # fmt: skip
-        self._find_candidates(n, n_faces, cell, thickness, max_reach, slots)
+                                max_reach: ti.f32):  # fmt: skip
+        self._find_candidates(n, n_faces, cell, thickness, max_reach)
 
     @ti.kernel
     def _substep_kernel(self, n: ti.i32, dt: ti.f32, damping_factor: ti.f32, gravity: ti.f32, left: vec3,
@@ -362,7 +388,7 @@ class ClothSolver:
         return active
 
     @ti.func
-    def _find_candidates(self, n, n_faces, cell, thickness, max_reach, slots):
+    def _find_candidates(self, n, n_faces, cell, thickness, max_reach):
         """Faces near each vertex (projection inside the face), its rest-pose neighbours excluded.
 
         Until the next search a vertex is expected to travel as far as in the last step (scaled to the
@@ -370,10 +396,10 @@ class ClothSolver:
         the vertex is within reach of the face's plane now or at its expected place at the next search, or
         crosses the plane in between: reach is the thickness plus both uncertainties, at least 1.5 thicknesses;
         pairs farther than ``max_reach`` now are left out. Co-moving cloth thus needs no more reach than still
-        cloth. Vertices are hashed by the box of their path, the active ones first in each cell; each face visits
-        the cells of its path's box grown by its reach along its normal (a still face: only the active vertices there), and a pair
-        of overlapping boxes is tested in one cell only, the one holding the overlap's lowest corner. A still
-        vertex keeps its candidates among still faces.
+        cloth. Vertices are binned by the box of their path into a dense grid over all their boxes; each face
+        visits the cells of its path's box grown by its reach along its normal (a still face: only the active
+        vertices there), and a pair of overlapping boxes is tested in one cell only, the one holding the overlap's
+        lowest corner. A still vertex keeps its candidates among still faces.
         """
         ti.loop_config(serialize=_SERIAL)
         for i in range(n):
@@ -383,31 +409,48 @@ class ClothSolver:
                 self.previous_side[i, k] = self.candidate_side[i, k]
                 self.previous_distance[i, k] = self.candidate_distance[i, k]
             self.n_raw[i] = 0
-        ti.loop_config(serialize=_SERIAL)
-        for s in range(slots):
-            self.slot_count[s] = 0
-            self.slot_active[s] = 0
+        # Bin the vertices' path boxes into a dense grid over their bounds, active vertices' entries first, then
+        # the still ones', each part sorted by cell with x fastest: the cells of a row of a face's box are one
+        # contiguous run of entries (no per-cell lookups).
+        grid_lo = ti.Vector([np.inf, np.inf, np.inf])
+        grid_hi = -grid_lo
         ti.loop_config(serialize=_SERIAL)
         for i in range(n):
             box_lo, box_hi = self._path_box(i)
-            lo, hi = ti.floor(box_lo / cell, ti.i32), ti.floor(box_hi / cell, ti.i32)
+            self.box_lo[i], self.box_hi[i] = box_lo, box_hi
+            grid_lo, grid_hi = ti.min(grid_lo, box_lo), ti.max(grid_hi, box_hi)
+        size = cell * ti.Vector(_GRID_CELL_SHAPE)
+        tries = 0
+        while _grid_cells(grid_lo, grid_hi, size) > _GRID_CELLS and tries < 64:  # a blown-up garment: coarser cells
+            size *= ti.max(1.1, ti.pow(_grid_cells(grid_lo, grid_hi, size) / _GRID_CELLS, 1.0 / 3.0))
+            tries += 1
+        origin = ti.floor(grid_lo / size, ti.i32)
+        dims = ti.floor(grid_hi / size, ti.i32) - origin + 1
+        used = dims[0] * dims[1] * dims[2]
+        if not ((dims >= 1).all() and (dims <= _GRID_CELLS).all() and used <= _GRID_CELLS):
+            origin, dims, used = ti.Vector([0, 0, 0]), ti.Vector([1, 1, 1]), 1  # non-finite positions: one cell
+        ti.loop_config(serialize=_SERIAL)
+        for s in range(2 * used):
+            self.cell_count[s] = 0
+        ti.loop_config(serialize=_SERIAL)
+        for i in range(n):
+            lo, hi = self._grid_cell(self.box_lo[i], size, origin, dims), self._grid_cell(self.box_hi[i], size, origin, dims)
+            part = (1 - self.active[i]) * used
             for qx, qy, qz in ti.ndrange((lo[0], hi[0] + 1), (lo[1], hi[1] + 1), (lo[2], hi[2] + 1)):
-                s = _cell_hash(ti.Vector([qx, qy, qz]), slots)
-                ti.atomic_add(self.slot_count[s], 1)
-                ti.atomic_add(self.slot_active[s], self.active[i])
+                self.cell_count[part + _linear(ti.Vector([qx, qy, qz]), origin, dims)] += 1
         ti.loop_config(serialize=True)  # prefix sum: serial on every backend
-        for s in range(slots):
-            self.slot_start[s + 1] = self.slot_start[s] + self.slot_count[s]
-            self.slot_fill[s] = self.slot_start[s]
-        for active in ti.static(range(1, -1, -1)):  # the active vertices first
-            ti.loop_config(serialize=_SERIAL)
-            for i in range(n):
-                if self.active[i] == active:
-                    box_lo, box_hi = self._path_box(i)
-                    lo, hi = ti.floor(box_lo / cell, ti.i32), ti.floor(box_hi / cell, ti.i32)
-                    for qx, qy, qz in ti.ndrange((lo[0], hi[0] + 1), (lo[1], hi[1] + 1), (lo[2], hi[2] + 1)):
-                        e = ti.atomic_add(self.slot_fill[_cell_hash(ti.Vector([qx, qy, qz]), slots)], 1)
-                        self.hashed[e], self.hashed_lo[e], self.hashed_hi[e] = i, box_lo, box_hi
+        for s in range(2 * used):
+            self.cell_start[s + 1] = self.cell_start[s] + self.cell_count[s]
+            self.cell_fill[s] = self.cell_start[s]
+        ti.loop_config(serialize=_SERIAL)
+        for i in range(n):
+            lo, hi = self._grid_cell(self.box_lo[i], size, origin, dims), self._grid_cell(self.box_hi[i], size, origin, dims)
+            part = (1 - self.active[i]) * used
+            for qx, qy, qz in ti.ndrange((lo[0], hi[0] + 1), (lo[1], hi[1] + 1), (lo[2], hi[2] + 1)):
+                e = ti.atomic_add(self.cell_fill[part + _linear(ti.Vector([qx, qy, qz]), origin, dims)], 1)
+                first = ti.i32(qx == lo[0]) | (ti.i32(qy == lo[1]) << 1) | (ti.i32(qz == lo[2]) << 2)
+                self.hashed[e], self.hashed_code[e] = i, (qx << 3) | first
+                self.hashed_lo[e], self.hashed_hi[e] = self.box_lo[i], self.box_hi[i]
         ti.loop_config(serialize=_SERIAL)
         for f in range(n_faces):
             t = self.face[f]
@@ -417,10 +460,10 @@ class ClothSolver:
             ln = normal.norm()
             d00, d01, d11 = e0.dot(e0), e0.dot(e1), e1.dot(e1)
             det = d00 * d11 - d01 * d01
+            active = self.active[t[0]] | self.active[t[1]] | self.active[t[2]]
             if ln > _EPS and det > _EPS * _EPS:
                 normal /= ln
                 inv = 1.0 / det
-                active = self.active[t[0]] | self.active[t[1]] | self.active[t[2]]
                 face_travel = (self.travel[t[0]] + self.travel[t[1]] + self.travel[t[2]]) / 3.0
                 face_grow = ti.max(self.grow[t[0]], self.grow[t[1]], self.grow[t[2]])
                 lo_x, hi_x = ti.min(a, b, c), ti.max(a, b, c)
@@ -434,23 +477,29 @@ class ClothSolver:
                 grown = ti.max(thickness + face_grow, 1.5 * thickness) * ti.abs(normal) + slack
                 lo_x -= grown
                 hi_x += grown
-                lo, hi = ti.floor(lo_x / cell, ti.i32), ti.floor(hi_x / cell, ti.i32)
-                hi = ti.min(hi, lo + _MAX_FACE_CELLS - 1)  # a torn or non-finite face must not stall the search
-                for qx in range(lo[0], hi[0] + 1):  # plain nested loops: an ndrange divides per cell
-                    for qy in range(lo[1], hi[1] + 1):
-                        for qz in range(lo[2], hi[2] + 1):
-                            q = ti.Vector([qx, qy, qz])
-                            s = _cell_hash(q, slots)
-                            end = self.slot_start[s + 1] if active else self.slot_start[s] + self.slot_active[s]
-                            for e in range(self.slot_start[s], end):
-                                p_lo = self.hashed_lo[e]
-                                if (self.hashed_hi[e] >= lo_x).all() and (p_lo <= hi_x).all():
-                                    if (ti.max(ti.floor(p_lo / cell, ti.i32), lo) == q).all():
-                                        i = self.hashed[e]
-                                        p, w, g = self.x[i], self.travel[i], self.grow[i]
-                                        reach = ti.min(ti.max(thickness + g + face_grow, 1.5 * thickness), max_reach)
-                                        self._test_pair(i, f, p - a, p + w - a - face_travel, reach, max_reach, normal,
-                                                        e0, e1, d00, d01, d11, inv)  # fmt: skip
+                if (lo_x <= grid_hi).all() and (hi_x >= grid_lo).all():
+                    lo, hi = self._grid_cell(lo_x, size, origin, dims), self._grid_cell(hi_x, size, origin, dims)
+                    hi = ti.min(hi, lo + _MAX_FACE_CELLS - 1)  # a torn or non-finite face must not stall the search
+                    for qz in range(lo[2], hi[2] + 1):
+                        for qy in range(lo[1], hi[1] + 1):
+                            row = _linear(ti.Vector([lo[0], qy, qz]), origin, dims)
+                            # A pair of overlapping boxes is tested in one cell only, the one holding the overlap's
+                            # lowest corner: per axis, the face's first cell or the vertex's.
+                            need = (ti.i32(qy != lo[1]) << 1) | (ti.i32(qz != lo[2]) << 2)
+                            for part in ti.static(range(2)):  # a still face: only the active vertices
+                                if part == 0 or active:
+                                    first = self.cell_start[part * used + row]
+                                    last = self.cell_start[part * used + row + hi[0] - lo[0] + 1]
+                                    for e in range(first, last):
+                                        code = self.hashed_code[e]
+                                        if (code & need) == need and ((code & 1) != 0 or (code >> 3) == lo[0]):
+                                            if (self.hashed_hi[e] >= lo_x).all() and (self.hashed_lo[e] <= hi_x).all():
+                                                i = self.hashed[e]
+                                                p, w, g = self.x[i], self.travel[i], self.grow[i]
+                                                reach = ti.min(ti.max(thickness + g + face_grow, 1.5 * thickness),
+                                                               max_reach)  # fmt: skip
+                                                self._test_pair(i, f, p - a, p + w - a - face_travel, reach,
+                                                                max_reach, normal, e0, e1, d00, d01, d11, inv)  # fmt: skip
         ti.loop_config(serialize=_SERIAL)
         for i in range(n):
             count = 0
@@ -506,6 +555,11 @@ class ClothSolver:
             if r == t[0] or r == t[1] or r == t[2]:
                 near = True
         return near
+
+    @ti.func
+    def _grid_cell(self, p, size, origin, dims):
+        """The grid cell holding point p (clamped to the grid)."""
+        return ti.min(ti.max(ti.floor(p / size, ti.i32), origin), origin + dims - 1)
 
     @ti.func
     def _path_box(self, i):

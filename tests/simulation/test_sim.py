@@ -202,3 +202,36 @@ def test_a_blown_up_fold_does_not_stall_the_collision_search():
     finally:
         worker.kill()
         worker.join()
+
+
+def _searched_pairs(env: ClothEnv, x: np.ndarray) -> set[tuple[int, int]]:
+    """(vertex, face) candidate pairs of a fresh collision search with the cloth at ``x`` and still."""
+    solver, thickness = env.solver, env.material.thickness_m
+    padded = np.zeros((solver.max_vertices, 3), np.float32)
+    padded[: len(x)] = x
+    solver.x.from_numpy(padded)
+    solver.n_candidates.fill(0)
+    solver.assume_motion(0.0)
+    solver.x_ref.fill(np.inf)  # every vertex active: nothing is kept from an earlier search
+    n, max_reach = solver.n_vertices, 0.03
+    solver._mark_active_kernel(n, 1.0, 0.1 * thickness, 0.5 * max_reach, 0.25 * max_reach)
+    solver._find_candidates_kernel(n, solver.n_faces, env._topology(env.garment).max_edge_m, thickness, max_reach)
+    counts, faces = solver.n_candidates.to_numpy()[:n], solver.candidate.to_numpy()[:n]
+    return {(i, int(faces[i, k])) for i in range(n) for k in range(counts[i])}
+
+
+def test_a_far_flung_vertex_coarsens_the_collision_grid_without_losing_pairs(env):
+    """One vertex thrown 80 m away (a blown-up step) makes the grid's cells metres wide so that it fits its
+    capacity; every pair away from that vertex is still found, and a non-finite vertex does not break the search."""
+    mesh = garment("tshirt_short", 0, COARSE)
+    x = env.reset(mesh, 0, ResetOptions(perfect=True, settle_steps=4)).vertices
+    reference = _searched_pairs(env, x)
+    assert len(reference) > 0.3 * len(x), "the two layers of a flat shirt are candidates of each other"
+    far = int(np.argmax(x[:, 0]))
+    touching = {f for f, face in enumerate(mesh.faces) if far in face}
+    blown = x.copy()
+    blown[far] = (80.0, -60.0, 40.0)
+    found = _searched_pairs(env, blown)
+    assert {p for p in reference if p[0] != far and p[1] not in touching} <= found
+    blown[far] = np.nan
+    assert {p for p in reference if p[0] != far and p[1] not in touching} <= _searched_pairs(env, blown)
