@@ -14,13 +14,17 @@ Serial loops also make runs on the CPU exactly reproducible for a seed.
 
 # No `from __future__ import annotations`: Taichi reads kernel annotations at runtime.
 
+import os
+
 import numpy as np
 import taichi as ti
 
 from .backend import current_backend
 from .topology import MAX_COLOURS, ClothTopology
 
-_SERIAL = current_backend() == "cpu"  # GPUs run every loop in parallel (colours make that race-free)
+# GPUs run every loop in parallel (colours make that race-free); FOLDNET_PARALLEL_LOOPS=1 runs that code path on
+# the CPU's threads, to test it where there is no GPU
+_SERIAL = current_backend() == "cpu" and os.environ.get("FOLDNET_PARALLEL_LOOPS") != "1"
 
 CANDIDATES_PER_VERTEX = 12
 _MAX_RING = 48  # average size of a vertex's 2-ring neighbourhood we have room for (about 19 on our meshes)
@@ -418,7 +422,8 @@ class ClothSolver:
         for i in range(n):
             box_lo, box_hi = self._path_box(i)
             self.box_lo[i], self.box_hi[i] = box_lo, box_hi
-            grid_lo, grid_hi = ti.min(grid_lo, box_lo), ti.max(grid_hi, box_hi)
+            ti.atomic_min(grid_lo, box_lo)  # a reduction when the loop runs in parallel
+            ti.atomic_max(grid_hi, box_hi)
         size = cell * ti.Vector(_GRID_CELL_SHAPE)
         tries = 0
         while _grid_cells(grid_lo, grid_hi, size) > _GRID_CELLS and tries < 64:  # a blown-up garment: coarser cells

@@ -179,6 +179,38 @@ def test_spawned_workers_each_run_their_own_simulator():
     assert worker.exitcode == 0
 
 
+def _half_fold_with_parallel_loops(queue):
+    import os
+
+    os.environ["FOLDNET_PARALLEL_LOOPS"] = "1"  # before the env imports the solver
+    env = ClothEnv()
+    from stages.simulation import solver
+
+    mesh = garment("tshirt_short")  # as the half-fold test: a coarse mesh crosses more than its tolerance
+    env.reset(mesh, 0, ResetOptions(perfect=True, settle_steps=5))
+    x = half_fold(env)[-1].vertices
+    crossings = count_edge_face_crossings(x, mesh.faces, env._topology(mesh))
+    queue.put((solver._SERIAL, bool(np.isfinite(x).all()), crossings / len(mesh.faces), float(np.ptp(x[:, 1]))))
+
+
+def test_the_gpu_code_path_folds_on_cpu_threads():
+    """CI has no GPU: the GPU code path (a kernel per phase, every loop parallel, as on CUDA/Vulkan) runs on the
+    CPU's threads here and must fold as well as the serial one. Short loops finish before a second thread wakes up,
+    so this catches what breaks that path as a whole and races in the long loops (the faces' pass), not all races."""
+    context = multiprocessing.get_context("spawn")
+    queue = context.Queue()
+    worker = context.Process(target=_half_fold_with_parallel_loops, args=(queue,))
+    worker.start()
+    try:
+        serial, finite, crossed, width_m = queue.get(timeout=180)
+    finally:
+        worker.join(timeout=60)
+    mesh = garment("tshirt_short")
+    assert not serial and finite
+    assert crossed <= 0.02  # the half-fold test's tolerance
+    assert width_m < 0.75 * np.ptp(mesh.vertices[:, 1]), "folded: the shirt is shorter than laid flat"
+
+
 def _trousers_start_7(queue):
     from stages.folding.episode import DEMO_SIM, EpisodeConfig, run_episode
     from stages.garments.generate import garment_seed
