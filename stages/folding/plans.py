@@ -160,6 +160,7 @@ class MotionConfig:
     retreat_m: float = 0.06  # rise after releasing
     hang_clear_m: float = 0.1  # a hanging garment's lowest point above the table
     hang_wait_steps: int = 3  # steps held still while hanging, for the swing to die down
+    stay_ratio: float = 0.05  # a fold's pick carried less than this x the garment's size is left lying (not grasped)
 
     def lift_for(self, distance_m: float) -> float:
         return float(np.clip(self.lift_ratio * distance_m, self.min_lift_m, self.max_lift_m))
@@ -197,6 +198,12 @@ def canonical_layout(garment: GarmentMesh, flipped: bool) -> dict[str, np.ndarra
         x, y = np.asarray(garment.keypoints_xy[source]) - centre
         layout[name] = np.array([-x if flipped else x, y])
     return layout
+
+
+def _size(layout: Mapping[str, np.ndarray]) -> float:
+    """The garment's size: the larger side of its flat layout's bounding box (metres)."""
+    xy = np.array([np.asarray(v, float)[:2] for v in layout.values()])
+    return float(np.ptp(xy, axis=0).max())
 
 
 def _line(steps_from: np.ndarray, to: np.ndarray, step_m: float) -> list[np.ndarray]:
@@ -274,6 +281,14 @@ def plan_move(
         pick[g] = p + inset + offset * (1, 1, 0) + (0, 0, motion.grasp_depth_m)
         place[g] = (q + inset) * (1, 1, 0) + (0, 0, max(q[2], 0.0) + motion.place_m)
         pick[g][2] = max(pick[g][2], motion.grasp_depth_m)
+    if not (move.drag or move.hang) and len(assignment) > 1:
+        # a pick that is already where the fold would lay it (a cuff crumpled inwards) is left lying: grasping
+        # it would only lift and pinch whatever lies there (often body and sleeve together)
+        carry = {g: float(np.linalg.norm((place[g] - pick[g])[:2])) for g in assignment}
+        stay = motion.stay_ratio * _size(layout)
+        keep = [g for g in assignment if carry[g] >= stay] or [max(carry, key=carry.get)]
+        assignment = {g: assignment[g] for g in keep}
+        pick, place = {g: pick[g] for g in keep}, {g: place[g] for g in keep}
     active = list(assignment)
     plan = PlannedMove(move, assignment, pick, place)
     here = {g: np.asarray(grippers_m[g], float).copy() for g in GRIPPERS}

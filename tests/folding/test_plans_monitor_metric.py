@@ -7,7 +7,7 @@ from scipy.spatial.transform import Rotation
 from stages.folding.metric import FoldMetricConfig, aligned_distance
 from stages.folding.monitor import GraspMonitor
 from stages.folding.plans import (
-    STRATEGIES, Canonical, MotionConfig, Move, _reflect, _rigid_2d, _rotate, assign_grippers, canonical_layout, needed,
+    PARK_M, STRATEGIES, Canonical, MotionConfig, Move, _reflect, _rigid_2d, _rotate, assign_grippers, canonical_layout, needed,
     plan_move, strategy_for,
 )  # fmt: skip
 from stages.garments import DEFAULT_TEMPLATES_DIR
@@ -181,3 +181,23 @@ def test_shoulder_hang_flattens_a_folded_over_tshirt_only(tshirt):
     assert realign.picks == ("waist_left", "waist_right") and realign.skip_within_m == hang.skip_within_m
     assert not needed(realign, flat, layout) and needed(realign, folded, layout)
 
+
+
+def test_a_fold_leaves_a_pick_that_is_already_in_place_lying(tshirt):
+    layout = canonical_layout(tshirt, False)
+    flat = flat_keypoints(tshirt)
+    sleeves = next(m for m in STRATEGIES["tshirt"] if m.name == "fold sleeves in")
+    grippers = {"left": np.array([0.0, 0.0, 0.35]), "right": np.array([0.0, 0.0, 0.35])}
+    assert set(plan_move(sleeves, flat, grippers, layout, MOTION).assignment) == {"left", "right"}
+    # the left cuff crumpled inwards, already over the body: only the right sleeve is folded
+    crumpled = dict(flat)
+    for k in ("sleeve_left_top", "sleeve_left_bottom"):
+        crumpled[k] = flat[k] * (0.2, 1, 1)
+    plan = plan_move(sleeves, crumpled, grippers, layout, MOTION)
+    assert plan.assignment == {"right": "sleeve_right_top|sleeve_right_bottom"}
+    assert not any(w.closed["left"] for w in plan.waypoints)  # the left gripper never closes
+    np.testing.assert_allclose(plan.waypoints[-1].positions["left"], PARK_M)
+    # drags keep both picks (the one in place anchors the turn)
+    top = STRATEGIES["tshirt"][0]
+    assert set(plan_move(top, dict(flat, shoulder_left=flat["shoulder_left"] + (0.2, 0, 0)), grippers, layout,
+                         MOTION).assignment) == {"left", "right"}  # fmt: skip
