@@ -53,7 +53,7 @@ class FoldingExpert:
             return None
         grippers = {g: obs.grippers[g].position for g in GRIPPERS}
         self.plan = plan_move(self.moves[self.move_index], obs.keypoints, grippers, self.layout, self.motion,
-                              pick_offsets_m)  # fmt: skip
+                              pick_offsets_m, obs.vertices)  # fmt: skip
         self.cursor = 0
         return self.plan
 

@@ -160,6 +160,8 @@ class MotionConfig:
     retreat_m: float = 0.06  # rise after releasing
     hang_clear_m: float = 0.1  # a hanging garment's lowest point above the table
     hang_wait_steps: int = 3  # steps held still while hanging, for the swing to die down
+    surface_radius_m: float = 0.02  # the cloth's top surface under a grasp point: highest vertex this close (jaw radius)
+    max_above_keypoint_m: float = 0.02  # ...but the tip at most this far above the keypoint (the jaws reach 2.5 cm below)
     stay_ratio: float = 0.05  # a fold's pick carried less than this x the garment's size is left lying (not grasped)
 
     def lift_for(self, distance_m: float) -> float:
@@ -204,6 +206,12 @@ def _size(layout: Mapping[str, np.ndarray]) -> float:
     """The garment's size: the larger side of its flat layout's bounding box (metres)."""
     xy = np.array([np.asarray(v, float)[:2] for v in layout.values()])
     return float(np.ptp(xy, axis=0).max())
+
+
+def _surface(vertices_m: np.ndarray, at: np.ndarray, radius_m: float, default: float) -> float:
+    """Height of the cloth's top surface within ``radius_m`` of ``at`` (xy); ``default`` where there is none."""
+    near = np.linalg.norm(vertices_m[:, :2] - at[:2], axis=1) <= radius_m
+    return float(vertices_m[near, 2].max()) if near.any() else default
 
 
 def _line(steps_from: np.ndarray, to: np.ndarray, step_m: float) -> list[np.ndarray]:
@@ -257,10 +265,13 @@ def assign_grippers(move: Move, keypoints: Mapping[str, np.ndarray]) -> dict[str
 def plan_move(
     move: Move, keypoints: Mapping[str, np.ndarray], grippers_m: Mapping[str, np.ndarray],
     layout: Mapping[str, np.ndarray], motion: MotionConfig = MotionConfig(), pick_offsets_m=None,
+    vertices_m: np.ndarray | None = None,
 ) -> PlannedMove:  # fmt: skip
     """Waypoints for ``move`` from the current keypoints and gripper positions. Picks go to grippers by side
     (smaller x: left); an idle gripper parks. ``pick_offsets_m`` (gripper -> xyz) shifts grasp points: how the
-    noised mode makes grasps miss."""
+    noised mode makes grasps miss. With the cloth's ``vertices_m`` (what a depth camera sees), a grasp closes
+    just above the cloth's top surface at the grasp point, so the jaws take every layer of a folded stack (the
+    keypoint may lie in the bottom layer); without, just above the keypoint."""
     assignment = assign_grippers(move, keypoints)
     target_of = dict(zip(move.picks, move.targets))
     centre = np.mean([np.asarray(v, float) for v in keypoints.values()], axis=0)
@@ -279,6 +290,9 @@ def plan_move(
             q = np.array([*point_of(layout, name), 0.0])
         offset = np.zeros(3) if pick_offsets_m is None else np.asarray(pick_offsets_m.get(g, np.zeros(3)))
         pick[g] = p + inset + offset * (1, 1, 0) + (0, 0, motion.grasp_depth_m)
+        if vertices_m is not None:
+            top = _surface(vertices_m, pick[g], motion.surface_radius_m, p[2]) + motion.grasp_depth_m
+            pick[g][2] = float(np.clip(top, pick[g][2], p[2] + motion.max_above_keypoint_m))
         place[g] = (q + inset) * (1, 1, 0) + (0, 0, max(q[2], 0.0) + motion.place_m)
         pick[g][2] = max(pick[g][2], motion.grasp_depth_m)
     if not (move.drag or move.hang) and len(assignment) > 1:

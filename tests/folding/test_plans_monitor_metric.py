@@ -201,3 +201,21 @@ def test_a_fold_leaves_a_pick_that_is_already_in_place_lying(tshirt):
     top = STRATEGIES["tshirt"][0]
     assert set(plan_move(top, dict(flat, shoulder_left=flat["shoulder_left"] + (0.2, 0, 0)), grippers, layout,
                          MOTION).assignment) == {"left", "right"}  # fmt: skip
+
+
+def test_grasps_close_above_the_cloths_top_surface_within_the_jaws_reach(tshirt):
+    layout = canonical_layout(tshirt, False)
+    flat = flat_keypoints(tshirt)
+    bottom = next(m for m in STRATEGIES["tshirt"] if m.name == "fold bottom up")
+    grippers = {"left": np.array([0.0, 0.0, 0.35]), "right": np.array([0.0, 0.0, 0.35])}
+    no_cloth = plan_move(bottom, flat, grippers, layout, MOTION)
+    # a stack 1.5 cm thick over the keypoints (a leg or sleeve folded onto them): the tip closes above its top
+    corner = no_cloth.pick_m["left"]
+    stack = np.array([[corner[0] + 0.005, corner[1], 0.015], [corner[0] + 0.3, corner[1], 0.2]])
+    plan = plan_move(bottom, flat, grippers, layout, MOTION, vertices_m=stack)
+    assert plan.pick_m["left"][2] == pytest.approx(0.015 + MOTION.grasp_depth_m)
+    assert plan.pick_m["right"][2] == pytest.approx(no_cloth.pick_m["right"][2])  # nothing above it: as before
+    # a heap far higher than the keypoint: the jaws must still reach the keypoint's layer
+    heap = stack * (1, 1, 4)
+    plan = plan_move(bottom, flat, grippers, layout, MOTION, vertices_m=heap)
+    assert plan.pick_m["left"][2] == pytest.approx(flat["waist_left"][2] + MOTION.max_above_keypoint_m)
