@@ -126,6 +126,9 @@ def test_monitor_judges_grasps_from_keypoints_and_gripper_state():
         ((0.1, 0.0, 0.05), True, (0.1, 0.0, 0.002), "failed"),  # risen, the keypoint stayed on the table
         ((0.1, 0.0, 0.01), True, (0.1, 0.0, 0.002), None),  # not risen enough to judge yet
         ((0.1, 0.0, 0.006), False, (0.1, 0.0, 0.002), "failed"),  # opened again
+        ((0.2, 0.0, 0.006), True, (0.2, 0.01, 0.002), "good"),  # dragged across the table, not risen: came along
+        ((0.2, 0.0, 0.006), True, (0.1, 0.0, 0.002), "failed"),  # ...left behind
+        ((0.15, 0.0, 0.006), True, (0.1, 0.0, 0.002), None),  # not carried far enough to judge yet
     ]:
         monitor = GraspMonitor()
         monitor.arm({"left": "waist_left"}, {"left": pick})
