@@ -160,6 +160,9 @@ class MotionConfig:
     retreat_m: float = 0.06  # rise after releasing
     hang_clear_m: float = 0.1  # a hanging garment's lowest point above the table
     hang_wait_steps: int = 3  # steps held still while hanging, for the swing to die down
+    surface_radius_m: float = 0.02  # the cloth's top surface under a grasp point: highest vertex this close (jaw radius)
+    max_above_keypoint_m: float = 0.02  # ...but the tip at most this far above the keypoint (the jaws reach 2.5 cm below)
+    stay_ratio: float = 0.05  # a fold's pick carried less than this x the garment's size is left lying (not grasped)
 
     def lift_for(self, distance_m: float) -> float:
         return float(np.clip(self.lift_ratio * distance_m, self.min_lift_m, self.max_lift_m))
@@ -197,6 +200,18 @@ def canonical_layout(garment: GarmentMesh, flipped: bool) -> dict[str, np.ndarra
         x, y = np.asarray(garment.keypoints_xy[source]) - centre
         layout[name] = np.array([-x if flipped else x, y])
     return layout
+
+
+def _size(layout: Mapping[str, np.ndarray]) -> float:
+    """The garment's size: the larger side of its flat layout's bounding box (metres)."""
+    xy = np.array([np.asarray(v, float)[:2] for v in layout.values()])
+    return float(np.ptp(xy, axis=0).max())
+
+
+def _surface(vertices_m: np.ndarray, at: np.ndarray, radius_m: float, default: float) -> float:
+    """Height of the cloth's top surface within ``radius_m`` of ``at`` (xy); ``default`` where there is none."""
+    near = np.linalg.norm(vertices_m[:, :2] - at[:2], axis=1) <= radius_m
+    return float(vertices_m[near, 2].max()) if near.any() else default
 
 
 def _line(steps_from: np.ndarray, to: np.ndarray, step_m: float) -> list[np.ndarray]:
@@ -250,10 +265,13 @@ def assign_grippers(move: Move, keypoints: Mapping[str, np.ndarray]) -> dict[str
 def plan_move(
     move: Move, keypoints: Mapping[str, np.ndarray], grippers_m: Mapping[str, np.ndarray],
     layout: Mapping[str, np.ndarray], motion: MotionConfig = MotionConfig(), pick_offsets_m=None,
+    vertices_m: np.ndarray | None = None,
 ) -> PlannedMove:  # fmt: skip
     """Waypoints for ``move`` from the current keypoints and gripper positions. Picks go to grippers by side
     (smaller x: left); an idle gripper parks. ``pick_offsets_m`` (gripper -> xyz) shifts grasp points: how the
-    noised mode makes grasps miss."""
+    noised mode makes grasps miss. With the cloth's ``vertices_m`` (what a depth camera sees), a grasp closes
+    just above the cloth's top surface at the grasp point, so the jaws take every layer of a folded stack (the
+    keypoint may lie in the bottom layer); without, just above the keypoint."""
     assignment = assign_grippers(move, keypoints)
     target_of = dict(zip(move.picks, move.targets))
     centre = np.mean([np.asarray(v, float) for v in keypoints.values()], axis=0)
@@ -272,8 +290,19 @@ def plan_move(
             q = np.array([*point_of(layout, name), 0.0])
         offset = np.zeros(3) if pick_offsets_m is None else np.asarray(pick_offsets_m.get(g, np.zeros(3)))
         pick[g] = p + inset + offset * (1, 1, 0) + (0, 0, motion.grasp_depth_m)
+        if vertices_m is not None:
+            top = _surface(vertices_m, pick[g], motion.surface_radius_m, p[2]) + motion.grasp_depth_m
+            pick[g][2] = float(np.clip(top, pick[g][2], p[2] + motion.max_above_keypoint_m))
         place[g] = (q + inset) * (1, 1, 0) + (0, 0, max(q[2], 0.0) + motion.place_m)
         pick[g][2] = max(pick[g][2], motion.grasp_depth_m)
+    if not (move.drag or move.hang) and len(assignment) > 1:
+        # a pick that is already where the fold would lay it (a cuff crumpled inwards) is left lying: grasping
+        # it would only lift and pinch whatever lies there (often body and sleeve together)
+        carry = {g: float(np.linalg.norm((place[g] - pick[g])[:2])) for g in assignment}
+        stay = motion.stay_ratio * _size(layout)
+        keep = [g for g in assignment if carry[g] >= stay] or [max(carry, key=carry.get)]
+        assignment = {g: assignment[g] for g in keep}
+        pick, place = {g: pick[g] for g in keep}, {g: place[g] for g in keep}
     active = list(assignment)
     plan = PlannedMove(move, assignment, pick, place)
     here = {g: np.asarray(grippers_m[g], float).copy() for g in GRIPPERS}

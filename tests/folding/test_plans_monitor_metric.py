@@ -7,7 +7,7 @@ from scipy.spatial.transform import Rotation
 from stages.folding.metric import FoldMetricConfig, aligned_distance
 from stages.folding.monitor import GraspMonitor
 from stages.folding.plans import (
-    STRATEGIES, Canonical, MotionConfig, Move, _reflect, _rigid_2d, _rotate, assign_grippers, canonical_layout, needed,
+    PARK_M, STRATEGIES, Canonical, MotionConfig, Move, _reflect, _rigid_2d, _rotate, assign_grippers, canonical_layout, needed,
     plan_move, strategy_for,
 )  # fmt: skip
 from stages.garments import DEFAULT_TEMPLATES_DIR
@@ -126,6 +126,9 @@ def test_monitor_judges_grasps_from_keypoints_and_gripper_state():
         ((0.1, 0.0, 0.05), True, (0.1, 0.0, 0.002), "failed"),  # risen, the keypoint stayed on the table
         ((0.1, 0.0, 0.01), True, (0.1, 0.0, 0.002), None),  # not risen enough to judge yet
         ((0.1, 0.0, 0.006), False, (0.1, 0.0, 0.002), "failed"),  # opened again
+        ((0.2, 0.0, 0.006), True, (0.2, 0.01, 0.002), "good"),  # dragged across the table, not risen: came along
+        ((0.2, 0.0, 0.006), True, (0.1, 0.0, 0.002), "failed"),  # ...left behind
+        ((0.15, 0.0, 0.006), True, (0.1, 0.0, 0.002), None),  # not carried far enough to judge yet
     ]:
         monitor = GraspMonitor()
         monitor.arm({"left": "waist_left"}, {"left": pick})
@@ -181,3 +184,41 @@ def test_shoulder_hang_flattens_a_folded_over_tshirt_only(tshirt):
     assert realign.picks == ("waist_left", "waist_right") and realign.skip_within_m == hang.skip_within_m
     assert not needed(realign, flat, layout) and needed(realign, folded, layout)
 
+
+
+def test_a_fold_leaves_a_pick_that_is_already_in_place_lying(tshirt):
+    layout = canonical_layout(tshirt, False)
+    flat = flat_keypoints(tshirt)
+    sleeves = next(m for m in STRATEGIES["tshirt"] if m.name == "fold sleeves in")
+    grippers = {"left": np.array([0.0, 0.0, 0.35]), "right": np.array([0.0, 0.0, 0.35])}
+    assert set(plan_move(sleeves, flat, grippers, layout, MOTION).assignment) == {"left", "right"}
+    # the left cuff crumpled inwards, already over the body: only the right sleeve is folded
+    crumpled = dict(flat)
+    for k in ("sleeve_left_top", "sleeve_left_bottom"):
+        crumpled[k] = flat[k] * (0.2, 1, 1)
+    plan = plan_move(sleeves, crumpled, grippers, layout, MOTION)
+    assert plan.assignment == {"right": "sleeve_right_top|sleeve_right_bottom"}
+    assert not any(w.closed["left"] for w in plan.waypoints)  # the left gripper never closes
+    np.testing.assert_allclose(plan.waypoints[-1].positions["left"], PARK_M)
+    # drags keep both picks (the one in place anchors the turn)
+    top = STRATEGIES["tshirt"][0]
+    assert set(plan_move(top, dict(flat, shoulder_left=flat["shoulder_left"] + (0.2, 0, 0)), grippers, layout,
+                         MOTION).assignment) == {"left", "right"}  # fmt: skip
+
+
+def test_grasps_close_above_the_cloths_top_surface_within_the_jaws_reach(tshirt):
+    layout = canonical_layout(tshirt, False)
+    flat = flat_keypoints(tshirt)
+    bottom = next(m for m in STRATEGIES["tshirt"] if m.name == "fold bottom up")
+    grippers = {"left": np.array([0.0, 0.0, 0.35]), "right": np.array([0.0, 0.0, 0.35])}
+    no_cloth = plan_move(bottom, flat, grippers, layout, MOTION)
+    # a stack 1.5 cm thick over the keypoints (a leg or sleeve folded onto them): the tip closes above its top
+    corner = no_cloth.pick_m["left"]
+    stack = np.array([[corner[0] + 0.005, corner[1], 0.015], [corner[0] + 0.3, corner[1], 0.2]])
+    plan = plan_move(bottom, flat, grippers, layout, MOTION, vertices_m=stack)
+    assert plan.pick_m["left"][2] == pytest.approx(0.015 + MOTION.grasp_depth_m)
+    assert plan.pick_m["right"][2] == pytest.approx(no_cloth.pick_m["right"][2])  # nothing above it: as before
+    # a heap far higher than the keypoint: the jaws must still reach the keypoint's layer
+    heap = stack * (1, 1, 4)
+    plan = plan_move(bottom, flat, grippers, layout, MOTION, vertices_m=heap)
+    assert plan.pick_m["left"][2] == pytest.approx(flat["waist_left"][2] + MOTION.max_above_keypoint_m)
