@@ -35,7 +35,7 @@ _GRID_CELLS = 1 << 16  # most cells of the collision grid (coarser cells when a 
 # extra lookups, so that a row holds fewer vertices that are not near the face (about 5 % faster than cubes)
 _GRID_CELL_SHAPE = (0.5, 1.0, 1.0)
 _EPS = 1e-9
-_MAX_FACE_CELLS = 8  # per axis: a face near its rest size spans at most 4
+_MAX_FACE_CELLS = 8  # search cells per axis that a face's box may span (near its rest size: at most 4)
 
 vec3 = ti.types.vector(3, ti.f32)
 
@@ -481,10 +481,10 @@ class ClothSolver:
                 slack = 0.1 * (ti.max(a, b, c) - ti.min(a, b, c)).max()
                 grown = ti.max(thickness + face_grow, 1.5 * thickness) * ti.abs(normal) + slack
                 lo_x -= grown
-                hi_x += grown
+                # a torn or non-finite face must not stall the search: it reaches at most this far
+                hi_x = ti.min(hi_x + grown, lo_x + _MAX_FACE_CELLS * cell)
                 if (lo_x <= grid_hi).all() and (hi_x >= grid_lo).all():
                     lo, hi = self._grid_cell(lo_x, size, origin, dims), self._grid_cell(hi_x, size, origin, dims)
-                    hi = ti.min(hi, lo + _MAX_FACE_CELLS - 1)  # a torn or non-finite face must not stall the search
                     for qz in range(lo[2], hi[2] + 1):
                         for qy in range(lo[1], hi[1] + 1):
                             row = _linear(ti.Vector([lo[0], qy, qz]), origin, dims)
