@@ -35,7 +35,7 @@ _GRID_CELLS = 1 << 16  # most cells of the collision grid (coarser cells when a 
 # extra lookups, so that a row holds fewer vertices that are not near the face (about 5 % faster than cubes)
 _GRID_CELL_SHAPE = (0.5, 1.0, 1.0)
 _EPS = 1e-9
-_MAX_FACE_CELLS = 8  # search cells per axis that a face's box may span (near its rest size: at most 4)
+_MAX_FACE_CELLS = 8  # how far a face's search reaches per axis, in search cells (near its rest size: 4 at most)
 
 vec3 = ti.types.vector(3, ti.f32)
 
@@ -203,7 +203,7 @@ class ClothSolver:
         CPU the whole step is one kernel launch (a launch costs about as much as a substep's work).
         """
         every = max(1, substeps // searches)
-        cell = max(cell, 0.5 * max_reach)  # a vertex's box is at most two cells wide: it spans at most 3 per axis
+        cell = max(cell, 0.5 * max_reach)  # a vertex's box is at most two cells wide (_CELLS_PER_VERTEX)
         args = (self.n_vertices, self.n_faces, dt, substeps, every, damping_factor, gravity, *starts, *ends,
                 thickness, int(self_collision), mu_static, mu_dynamic, cell, still, max_reach)  # fmt: skip
         if _SERIAL:
