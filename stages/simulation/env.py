@@ -33,7 +33,9 @@ class SimConfig(BaseModel):
     substeps: int = Field(20, ge=1, le=200, description="solver substeps per env step")
     # 6 per 0.05 s: half folds of every template end with 0-0.6 % of faces crossed (4: 0.1-12 %, at 20 % less cost)
     collision_detections: int = Field(
-        6, ge=1, le=200, description="most self-collision candidate searches per env step (more: fewer leaks)"
+        6, ge=1, le=200,
+        description="how often self-collision candidates are searched at most: every substeps // n substeps "
+        "(n = 6 at 20 substeps: every 3rd substep, 7 searches per env step; more: fewer leaks)",
     )
     self_collision: bool = True
     gravity_m_s2: float = Field(9.81, ge=0)
