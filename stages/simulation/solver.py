@@ -425,10 +425,10 @@ class ClothSolver:
             ti.atomic_min(grid_lo, box_lo)  # a reduction when the loop runs in parallel
             ti.atomic_max(grid_hi, box_hi)
         size = cell * ti.Vector(_GRID_CELL_SHAPE)
-        tries = 0
-        while _grid_cells(grid_lo, grid_hi, size) > _GRID_CELLS and tries < 64:  # a blown-up garment: coarser cells
-            size *= ti.max(1.1, ti.pow(_grid_cells(grid_lo, grid_hi, size) / _GRID_CELLS, 1.0 / 3.0))
-            tries += 1
+        cells, tries = _grid_cells(grid_lo, grid_hi, size), 0
+        while cells > _GRID_CELLS and tries < 64:  # a blown-up garment: coarser cells
+            size *= ti.max(1.1, ti.pow(cells / _GRID_CELLS, 1.0 / 3.0))
+            cells, tries = _grid_cells(grid_lo, grid_hi, size), tries + 1
         origin = ti.floor(grid_lo / size, ti.i32)
         dims = ti.floor(grid_hi / size, ti.i32) - origin + 1
         used = dims[0] * dims[1] * dims[2]
@@ -439,7 +439,7 @@ class ClothSolver:
             self.cell_count[s] = 0
         ti.loop_config(serialize=_SERIAL)
         for i in range(n):
-            lo, hi = self._grid_cell(self.box_lo[i], size, origin, dims), self._grid_cell(self.box_hi[i], size, origin, dims)
+            lo, hi = self._box_cells(i, size, origin, dims)
             part = (1 - self.active[i]) * used
             for qx, qy, qz in ti.ndrange((lo[0], hi[0] + 1), (lo[1], hi[1] + 1), (lo[2], hi[2] + 1)):
                 self.cell_count[part + _linear(ti.Vector([qx, qy, qz]), origin, dims)] += 1
@@ -449,7 +449,7 @@ class ClothSolver:
             self.cell_fill[s] = self.cell_start[s]
         ti.loop_config(serialize=_SERIAL)
         for i in range(n):
-            lo, hi = self._grid_cell(self.box_lo[i], size, origin, dims), self._grid_cell(self.box_hi[i], size, origin, dims)
+            lo, hi = self._box_cells(i, size, origin, dims)
             part = (1 - self.active[i]) * used
             for qx, qy, qz in ti.ndrange((lo[0], hi[0] + 1), (lo[1], hi[1] + 1), (lo[2], hi[2] + 1)):
                 e = ti.atomic_add(self.cell_fill[part + _linear(ti.Vector([qx, qy, qz]), origin, dims)], 1)
@@ -465,10 +465,10 @@ class ClothSolver:
             ln = normal.norm()
             d00, d01, d11 = e0.dot(e0), e0.dot(e1), e1.dot(e1)
             det = d00 * d11 - d01 * d01
-            active = self.active[t[0]] | self.active[t[1]] | self.active[t[2]]
             if ln > _EPS and det > _EPS * _EPS:
                 normal /= ln
                 inv = 1.0 / det
+                active = self.active[t[0]] | self.active[t[1]] | self.active[t[2]]
                 face_travel = (self.travel[t[0]] + self.travel[t[1]] + self.travel[t[2]]) / 3.0
                 face_grow = ti.max(self.grow[t[0]], self.grow[t[1]], self.grow[t[2]])
                 lo_x, hi_x = ti.min(a, b, c), ti.max(a, b, c)
@@ -565,6 +565,11 @@ class ClothSolver:
     def _grid_cell(self, p, size, origin, dims):
         """The grid cell holding point p (clamped to the grid)."""
         return ti.min(ti.max(ti.floor(p / size, ti.i32), origin), origin + dims - 1)
+
+    @ti.func
+    def _box_cells(self, i, size, origin, dims):
+        """The first and last grid cells of vertex i's path box."""
+        return self._grid_cell(self.box_lo[i], size, origin, dims), self._grid_cell(self.box_hi[i], size, origin, dims)
 
     @ti.func
     def _path_box(self, i):
