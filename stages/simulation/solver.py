@@ -314,10 +314,14 @@ class ClothSolver:
                             bary = ti.max(bary, 0.0)
                             bary /= bary.sum()
                             # an inequality constraint on (vertex, face point), shared by inverse mass
-                            wf = bary[0] ** 2 * self.w[f[0]] + bary[1] ** 2 * self.w[f[1]] + bary[2] ** 2 * self.w[f[2]]
+                            w_face = ti.Vector([self.w[f[0]], self.w[f[1]], self.w[f[2]]])
+                            wf = bary[0] ** 2 * w_face[0] + bary[1] ** 2 * w_face[1] + bary[2] ** 2 * w_face[2]
                             wsum = self.w[i] + wf
                             if wsum > 0.0:
-                                push = normal * side * ((thickness - gap) / wsum)
+                                # no vertex moves further than the penetration: where the vertex and the face's
+                                # near corners are held, the free far corner's share would be 1 / its weight
+                                share = ti.max(self.w[i], (bary * w_face).max())
+                                push = normal * side * ((thickness - gap) / ti.max(wsum, share))
                                 self.dx[i] += self.w[i] * push
                                 self.contacts[i] += 1.0
                                 for m in ti.static(range(3)):

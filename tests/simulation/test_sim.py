@@ -222,9 +222,10 @@ def _trousers_start_7(queue):
 
 @pytest.mark.slow
 def test_a_blown_up_fold_does_not_stall_the_collision_search():
-    """Trousers start 7 squeezes free vertices between grasped layers until a step blows up; its search then ran
-    over millions of cells for minutes. With a face's search range capped the episode ends in about a minute.
-    Run in a worker so that a regression fails here instead of hanging the run."""
+    """Trousers start 7 squeezed free vertices between grasped layers until a step blew up (the contact
+    correction capped since keeps it from blowing up); its search then ran over millions of cells for minutes. With
+    a face's search range capped a blown-up episode still ends in about a minute. Run in a worker so that a
+    regression fails here instead of hanging the run."""
     context = multiprocessing.get_context("spawn")
     queue = context.Queue()
     worker = context.Process(target=_trousers_start_7, args=(queue,))
@@ -267,3 +268,31 @@ def test_a_far_flung_vertex_coarsens_the_collision_grid_without_losing_pairs(env
     assert {p for p in reference if p[0] != far and p[1] not in touching} <= found
     blown[far] = np.nan
     assert {p for p in reference if p[0] != far and p[1] not in touching} <= _searched_pairs(env, blown)
+
+
+
+def test_grasping_squeezed_layers_does_not_fling_the_cloth(env):
+    """The jaws hold both layers of a stack pressed closer than the collision thickness: each held vertex keeps
+    pushing on the held faces below it, and where a face's only free corner has a small barycentric weight that
+    corner's share of the correction was 1 / its weight, metres in one step (a cuff grasped again after a failed
+    grasp blew up that way). Closing and lifting at 40 spots must move no free vertex much more than the lift."""
+    mesh = garment("tshirt_short")
+    rng = np.random.default_rng(0)
+    home, lift_m, worst_m = np.array(PARK), 0.04, []
+    for _ in range(40):
+        x = env.reset(mesh, 0, ResetOptions(perfect=True, settle_steps=0)).vertices.copy()
+        layer = np.sign(x[:, 2] - x[:, 2].mean())
+        x[:, 2] = env.material.thickness_m * (0.5 + 0.2 * layer)  # the layers 0.4 thickness apart
+        padded = np.zeros((env.solver.max_vertices, 3), np.float32)
+        padded[: len(x)] = x
+        env.solver.x.from_numpy(padded)
+        env.solver.x_prev.from_numpy(padded)
+        tip = x[rng.integers(len(x))] * (1, 1, 0) + (0, 0, 0.01)
+        env.grippers["left"].position = tip.copy()
+        env.step(make_action(tip, True, home, False))
+        before = env.solver.positions()
+        obs = env.step(make_action(tip + (0, 0, lift_m), True, home, False))
+        assert len(obs.grippers["left"].grasped_vertices) > 0
+        free = np.setdiff1d(np.arange(len(x)), obs.grippers["left"].grasped_vertices)
+        worst_m.append(float(np.linalg.norm(obs.vertices[free] - before[free], axis=1).max()))
+    assert max(worst_m) < 2 * lift_m, f"a free vertex moved {max(worst_m):.3g} m in a step that lifted {lift_m} m"
