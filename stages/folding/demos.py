@@ -230,8 +230,12 @@ def _episode_row(aid, outcome: EpisodeOutcome, info, params, root, partition, ru
 
 
 def _failed_row(aid: str, outcome: EpisodeOutcome, partition, run_id) -> dict:
-    why = "did not finish within max_steps" if not outcome.completed else (
-        f"fold distance {outcome.distance_m:.4f} m is not below the success threshold")  # fmt: skip
+    if not np.isfinite(outcome.distance_m):
+        why = "the simulation (of the episode or of its mesh_gt) blew up"
+    elif not outcome.completed:
+        why = "did not finish within max_steps"
+    else:
+        why = f"fold distance {outcome.distance_m:.4f} m is not below the success threshold"
     fid = artifact_id("failure", [aid], {}, None, DEMOS_STAGE)
     return {
         "id": fid, "kind": "failure", "stage": DEMOS_STAGE, "partition": partition,

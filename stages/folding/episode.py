@@ -32,6 +32,12 @@ STATE_DIM = 8  # [l_xyz, l_closed, r_xyz, r_closed], the action's layout
 #: The simulator settings demonstrations run with: 10 Hz control (40 substeps of 2.5 ms), so a fold takes about
 #: as many actions as the paper's (~120), with collision searches as frequent per simulated second as by default.
 DEMO_SIM = SimConfig(control_dt_s=0.1, substeps=40, collision_detections=8)
+#: A vertex further than this from the table centre (or not finite) means the simulation blew up (metres)
+DIVERGED_M = 5.0
+
+
+def diverged(vertices_m: np.ndarray) -> bool:
+    return not np.isfinite(vertices_m).all() or float(np.abs(vertices_m).max()) > DIVERGED_M
 
 
 @dataclass(frozen=True)
@@ -69,8 +75,9 @@ class Episode:
     weights: np.ndarray  # (T,) float32: 0 for stage 2, else 1
     final_vertices: np.ndarray  # (V, 3) after settling
     failures: int  # failed grasps detected (and recovered)
-    completed: bool  # the strategy ran to its end within max_steps
+    completed: bool  # the strategy ran to its end within max_steps (and the simulation did not blow up)
     padded: int  # trailing no-op steps
+    diverged: bool = False  # the simulation blew up (see DIVERGED_M): the episode stopped there
 
     @property
     def length(self) -> int:
@@ -115,7 +122,11 @@ def run_episode(
         stages.append(stage)
         return env.step(action)
 
+    blown_up = False
     while not expert.done and len(actions) < config.max_steps:
+        if diverged(obs.vertices):
+            blown_up = True
+            break
         if expert.needs_plan:
             offsets = None
             if noised and not recovering:
@@ -148,12 +159,12 @@ def run_episode(
             move_start = len(actions)
         elif good and recovering and not monitor.armed:
             recovering, mode_stage = False, RESUMED
-    completed = expert.done
+    completed = expert.done and not blown_up
     park = make_action(PARK_M, False, PARK_M, False)
-    for _ in range(config.settle_steps):
+    for _ in range(0 if blown_up else config.settle_steps):
         obs = execute(park, RECOVERY if recovering else mode_stage)
     final = obs.vertices.copy()
-    for _ in range(config.pad_steps):
+    for _ in range(0 if blown_up else config.pad_steps):
         obs = execute(park, RECOVERY if recovering else mode_stage)
     stages_arr = np.asarray(stages, dtype=np.int64)
     return Episode(
@@ -161,7 +172,7 @@ def run_episode(
         states=np.asarray(states, np.float32).reshape(-1, STATE_DIM),
         actions=np.asarray(actions, np.float32).reshape(-1, ACTION_DIM), stages=stages_arr,
         weights=(stages_arr != BAD).astype(np.float32), final_vertices=final, failures=failures,
-        completed=completed, padded=config.pad_steps,
+        completed=completed, padded=0 if blown_up else config.pad_steps, diverged=blown_up,
     )  # fmt: skip
 
 
@@ -186,6 +197,9 @@ def reference_fold(env: ClothEnv, garment: GarmentMesh, strategy: str | None, fl
 
 
 def fold_score(episode: Episode, reference_m: np.ndarray, metric: FoldMetricConfig = FoldMetricConfig()):
-    """(mean aligned vertex distance to mesh_gt in metres, success)."""
+    """(mean aligned vertex distance to mesh_gt in metres, success); infinity where the episode's simulation or
+    mesh_gt's blew up."""
+    if episode.diverged or diverged(reference_m):
+        return float("inf"), False
     distance = aligned_distance(episode.final_vertices, reference_m)
     return distance, bool(episode.completed and distance < metric.threshold_m)

@@ -1,6 +1,8 @@
 """Episodes in the simulator: the perfect start folds by construction, injected misses are detected,
 recovered and labelled with the five stages."""
 
+import dataclasses
+
 import numpy as np
 import pytest
 
@@ -38,6 +40,29 @@ def test_the_perfect_start_is_a_success_by_construction(env, vest):
     np.testing.assert_array_equal(episode.actions[-episode.padded :], episode.actions[-1:].repeat(episode.padded, 0))
     # the fold really changed the garment: the flat start is far from mesh_gt
     assert fold_score(run_episode(env, vest, 0, EpisodeConfig(reset=FLAT, strategy="vest", max_steps=1)), reference)[0] > 0.05
+
+
+def test_an_episode_stops_where_the_simulation_blows_up(env, vest, monkeypatch):
+    real_step = env.step
+    steps = []
+
+    def blowing_up(action):
+        obs = real_step(action)
+        steps.append(action)
+        if len(steps) >= 5:  # from the 5th step on a vertex lies 100 m up
+            vertices = obs.vertices.copy()
+            vertices[0, 2] = 100.0
+            obs = dataclasses.replace(obs, vertices=vertices)
+        return obs
+
+    monkeypatch.setattr(env, "step", blowing_up)
+    episode = run_episode(env, vest, 0, EpisodeConfig(reset=FLAT))
+    assert episode.diverged and not episode.completed
+    assert episode.length == len(steps) == 5  # no settling or padding on a blown-up state
+    assert fold_score(episode, vest.vertices) == (float("inf"), False)
+    monkeypatch.undo()
+    calm = run_episode(env, vest, 0, EpisodeConfig(reset=FLAT, max_steps=5))
+    assert not calm.diverged and fold_score(calm, np.full_like(vest.vertices, np.nan)) == (float("inf"), False)
 
 
 def test_injected_misses_are_detected_recovered_and_labelled(env, vest):
