@@ -20,6 +20,7 @@ class ClothMaterial(BaseModel):
     thickness_m: float = Field(0.005, gt=0, le=0.03, description="collision distance between cloth surfaces")
     friction_static: float = Field(0.8, ge=0, le=2)
     friction_dynamic: float = Field(0.6, ge=0, le=2)
+    friction_cloth: float = Field(0.5, ge=0, le=2, description="Coulomb friction between cloth surfaces")
 
     @model_validator(mode="after")
     def _friction_order(self) -> "ClothMaterial":

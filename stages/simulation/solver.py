@@ -193,7 +193,7 @@ class ClothSolver:
     # ---- one control step ----------------------------------------------------------------------------------
     def step(self, starts: tuple[np.ndarray, np.ndarray], ends: tuple[np.ndarray, np.ndarray], dt: float,
              substeps: int, searches: int, damping_factor: float, gravity: float, thickness: float,
-             self_collision: bool, mu_static: float, mu_dynamic: float, cell: float, still: float,
+             self_collision: bool, mu_static: float, mu_dynamic: float, mu_cloth: float, cell: float, still: float,
              max_reach: float = 0.03) -> float:  # fmt: skip
         """``substeps`` substeps while the grippers move from ``starts`` to ``ends`` (left, right), with
         ``searches`` collision candidate searches spread over them; returns the largest travel of a free vertex.
@@ -205,7 +205,7 @@ class ClothSolver:
         every = max(1, substeps // searches)
         cell = max(cell, 0.5 * max_reach)  # a vertex's box is at most two cells wide (_CELLS_PER_VERTEX)
         args = (self.n_vertices, self.n_faces, dt, substeps, every, damping_factor, gravity, *starts, *ends,
-                thickness, int(self_collision), mu_static, mu_dynamic, cell, still, max_reach)  # fmt: skip
+                thickness, int(self_collision), mu_static, mu_dynamic, mu_cloth, cell, still, max_reach)  # fmt: skip
         if _SERIAL:
             return self._step_serial(*args)
         return self._step_parallel(*args)
@@ -213,7 +213,8 @@ class ClothSolver:
     @ti.kernel
     def _step_serial(self, n: ti.i32, n_faces: ti.i32, dt: ti.f32, substeps: ti.i32, every: ti.i32,
                      damping_factor: ti.f32, gravity: ti.f32, left0: vec3, right0: vec3, left1: vec3, right1: vec3,
-                     thickness: ti.f32, self_collision: ti.i32, mu_static: ti.f32, mu_dynamic: ti.f32, cell: ti.f32,
+                     thickness: ti.f32, self_collision: ti.i32, mu_static: ti.f32, mu_dynamic: ti.f32, mu_cloth: ti.f32,
+                     cell: ti.f32,
                      still: ti.f32, max_reach: ti.f32) -> ti.f32:  # fmt: skip
         self._begin_step(n, left1 - left0, right1 - right0)
         ti.loop_config(serialize=True)
@@ -223,12 +224,12 @@ class ClothSolver:
                     self._find_candidates(n, n_faces, cell, thickness, max_reach)
             u = (s + 1) / substeps
             self._substep(n, dt, damping_factor, gravity, left0 + u * (left1 - left0), right0 + u * (right1 - right0),
-                          thickness, self_collision, mu_static, mu_dynamic)  # fmt: skip
+                          thickness, self_collision, mu_static, mu_dynamic, mu_cloth)  # fmt: skip
         largest = self._end_step(n)
         return largest
 
     def _step_parallel(self, n, n_faces, dt, substeps, every, damping_factor, gravity, left0, right0, left1, right1,
-                       thickness, self_collision, mu_static, mu_dynamic, cell, still, max_reach) -> float:  # fmt: skip
+                       thickness, self_collision, mu_static, mu_dynamic, mu_cloth, cell, still, max_reach) -> float:  # fmt: skip
         """The same as :meth:`_step_serial`, one kernel per phase so that each phase's loops run in parallel."""
         self._begin_step_kernel(n, left1 - left0, right1 - right0)
         for s in range(substeps):
@@ -237,7 +238,8 @@ class ClothSolver:
                     self._find_candidates_kernel(n, n_faces, cell, thickness, max_reach)
             u = (s + 1) / substeps
             self._substep_kernel(n, dt, damping_factor, gravity, left0 + u * (left1 - left0),
-                                 right0 + u * (right1 - right0), thickness, self_collision, mu_static, mu_dynamic)  # fmt: skip
+                                 right0 + u * (right1 - right0), thickness, self_collision, mu_static, mu_dynamic,
+                                 mu_cloth)  # fmt: skip
         return self._end_step_kernel(n)
 
     @ti.kernel
@@ -258,8 +260,9 @@ class ClothSolver:
     @ti.kernel
     def _substep_kernel(self, n: ti.i32, dt: ti.f32, damping_factor: ti.f32, gravity: ti.f32, left: vec3,
                         right: vec3, thickness: ti.f32, self_collision: ti.i32, mu_static: ti.f32,
-                        mu_dynamic: ti.f32):  # fmt: skip
-        self._substep(n, dt, damping_factor, gravity, left, right, thickness, self_collision, mu_static, mu_dynamic)
+                        mu_dynamic: ti.f32, mu_cloth: ti.f32):  # fmt: skip
+        self._substep(n, dt, damping_factor, gravity, left, right, thickness, self_collision, mu_static, mu_dynamic,
+                      mu_cloth)
 
     @ti.kernel
     def _end_step_kernel(self, n: ti.i32) -> ti.f32:
@@ -268,7 +271,8 @@ class ClothSolver:
 
     # ---- one substep ---------------------------------------------------------------------------------------
     @ti.func
-    def _substep(self, n, dt, damping_factor, gravity, left, right, thickness, self_collision, mu_static, mu_dynamic):
+    def _substep(self, n, dt, damping_factor, gravity, left, right, thickness, self_collision, mu_static, mu_dynamic,
+                 mu_cloth):
         ti.loop_config(serialize=_SERIAL)
         for i in range(n):  # predict
             self.x_prev[i] = self.x[i]
@@ -321,7 +325,18 @@ class ClothSolver:
                                 # no vertex moves further than the penetration: where the vertex and the face's
                                 # near corners are held, the free far corner's share would be 1 / its weight
                                 share = ti.max(self.w[i], (bary * w_face).max())
-                                push = normal * side * ((thickness - gap) / ti.max(wsum, share))
+                                depth = thickness - gap
+                                push = normal * side * depth
+                                # Coulomb friction, position-based like the table's: the vertex's slide over the
+                                # face point this substep, along the face, is taken back up to mu x the depth
+                                slide = self.x[i] - self.x_prev[i]
+                                for m in ti.static(range(3)):
+                                    slide -= bary[m] * (self.x[f[m]] - self.x_prev[f[m]])
+                                slide -= slide.dot(normal) * normal
+                                ls = slide.norm()
+                                if ls > _EPS:
+                                    push -= slide * ti.min(mu_cloth * depth / ls, 1.0)
+                                push /= ti.max(wsum, share)
                                 self.dx[i] += self.w[i] * push
                                 self.contacts[i] += 1.0
                                 for m in ti.static(range(3)):

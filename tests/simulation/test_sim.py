@@ -296,3 +296,39 @@ def test_grasping_squeezed_layers_does_not_fling_the_cloth(env):
         free = np.setdiff1d(np.arange(len(x)), obs.grippers["left"].grasped_vertices)
         worst_m.append(float(np.linalg.norm(obs.vertices[free] - before[free], axis=1).max()))
     assert max(worst_m) < 2 * lift_m, f"a free vertex moved {max(worst_m):.3g} m in a step that lifted {lift_m} m"
+
+
+def _sliding_travel_m(env: ClothEnv, mu_cloth: float) -> tuple[float, float]:
+    """A square sheet lying on another on the table, thrown along x at 0.3 m/s: how far (top, bottom) travel in
+    0.1 s with cloth-on-cloth friction ``mu_cloth``."""
+    from stages.simulation.topology import build_topology
+
+    m, t, side, spacing = env.material, env.material.thickness_m, 8, 0.015
+    u, v = np.meshgrid(np.arange(side), np.arange(side), indexing="ij")
+    flat = np.column_stack([u.ravel(), v.ravel(), np.zeros(side * side)]) * spacing
+    cells = (u[:-1, :-1] * side + v[:-1, :-1]).ravel()
+    sheet = np.vstack([np.column_stack([cells, cells + side, cells + 1]),
+                       np.column_stack([cells + 1, cells + side, cells + side + 1])])  # fmt: skip
+    rest = np.vstack([flat, flat + (0.03, 0.0, 0.0)])  # the top sheet's rest pose apart: no rest-pose neighbours
+    x = np.vstack([flat + (0, 0, 0.5 * t), flat + (0.0, 0.0, 1.5 * t)])
+    env.solver.load(build_topology(rest, np.vstack([sheet, sheet + side * side])), x, m.mass_per_area_kg_m2,
+                    m.stretch_compliance_m_per_n, m.bend_compliance_m_per_n)  # fmt: skip
+    velocity = np.zeros((env.solver.max_vertices, 3), np.float32)
+    velocity[side * side : 2 * side * side, 0] = 0.3
+    env.solver.v.from_numpy(velocity)
+    park, dt = np.array(PARK), 0.05 / 20
+    for _ in range(2):
+        env.solver.step((park, park), (park, park), dt, 20, 6, np.exp(-m.damping_per_s * dt), 9.81, t, True, m.friction_static,
+                        m.friction_dynamic, mu_cloth, 2 * spacing, 0.1 * t)  # fmt: skip
+    travel = env.solver.positions()[:, 0] - x[:, 0]
+    return float(travel[side * side :].mean()), float(travel[: side * side].mean())
+
+
+def test_cloth_on_cloth_friction_stops_a_sliding_layer_as_coulomb_friction_would(env):
+    free_top, free_bottom = _sliding_travel_m(env, 0.0)
+    assert free_top > 0.025  # frictionless: only damping slows it (0.3 m/s for 0.1 s)
+    for mu in (0.25, 0.5):
+        top, bottom = _sliding_travel_m(env, mu)
+        assert top == pytest.approx(0.3**2 / (2 * mu * 9.81), rel=0.3)  # decelerated at mu g until it stops
+        assert abs(bottom) < 0.001  # the table's friction holds the bottom sheet
+    assert abs(free_bottom) < 0.001
