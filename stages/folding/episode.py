@@ -99,9 +99,10 @@ def run_episode(
     """Reset with ``seed``, fold, settle, pad. ``on_step`` sees every observation an action is chosen from
     (the renderer hooks in there), including the padding's."""
     reach = env.config.grippers.max_speed_m_s * env.config.control_dt_s
-    if config.motion.step_m > reach + 1e-9:
+    step_m = max(config.motion.step_m, config.motion.fold_step_m)
+    if step_m > reach + 1e-9:
         raise ValueError(
-            f"MotionConfig.step_m {config.motion.step_m} m exceeds what the simulator's grippers move per step "
+            f"MotionConfig.step_m {step_m} m exceeds what the simulator's grippers move per step "
             f"({reach:.3f} m); run the env with DEMO_SIM or plan smaller steps"
         )
     rng = np.random.default_rng(np.random.SeedSequence([seed, 7]))

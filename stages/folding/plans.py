@@ -50,11 +50,21 @@ class Reflect:
 
 
 @dataclass(frozen=True)
+class FoldOnto:
+    """Lay the grasped point where the fold that lays point ``a`` onto point ``b`` takes it: mirrored across the
+    line halfway between them, square to a-b. With ``a`` and ``b`` means of several keypoints (``a|b|c``) the fold
+    line does not hang on any one corner, which a crumpled corner would throw off."""
+
+    a: str
+    b: str
+
+
+@dataclass(frozen=True)
 class Canonical:
     """Drag the grasped keypoint to where it lies in the flat, centred, unrotated layout."""
 
 
-Target = At | Reflect | Canonical
+Target = At | Reflect | FoldOnto | Canonical
 
 
 @dataclass(frozen=True)
@@ -121,6 +131,9 @@ _CORNERS = ("shoulder_left", "shoulder_right", "waist_left", "waist_right")
 _HANG_BY_SHOULDERS = _hang_by("hang by the shoulders", ("shoulder_left", "shoulder_right"), _CORNERS)
 _FLATTEN_TOP = (_HANG_BY_SHOULDERS, _align("waist_left", "waist_right", skip_within_m=0.15))
 
+#: The stacked legs fold up in half: the middle of the leg openings onto the middle of the waist
+_LEGS_UP = FoldOnto("leg_left_outer|leg_left_inner|leg_right_outer|leg_right_inner", "waist_left|waist_right|waist_front")
+
 STRATEGIES: Mapping[str, tuple[Move, ...]] = {
     "tshirt": (*_ALIGN_TOP, *_FLATTEN_TOP, _ALIGN_SLEEVES, _sleeves(0.08), _BOTTOM_UP),
     "tshirt_lr": (*_ALIGN_TOP, *_FLATTEN_TOP, _ALIGN_SLEEVES, _sleeves(0.08), _LEFT_TO_RIGHT),
@@ -131,7 +144,7 @@ STRATEGIES: Mapping[str, tuple[Move, ...]] = {
         _align("leg_left_outer", "leg_right_outer"),
         _HANG_BY_LEGS,
         Move("fold left leg onto right", ("waist_left", "leg_left_outer"), (At("waist_right"), At("leg_right_outer"))),
-        Move("fold legs up", ("leg_right_outer", "leg_right_inner"), (At("waist_right"), At("crotch"))),
+        Move("fold legs up", ("leg_right_outer", "leg_right_inner"), (_LEGS_UP, _LEGS_UP)),
     ),
 }
 DEFAULT_STRATEGY = {"tshirt": "tshirt", "hoodie": "hoodie", "vest": "vest", "trousers": "trousers"}
@@ -149,12 +162,15 @@ class MotionConfig:
     """Sizes of the scripted motions. Lengths in metres; lift heights scale with the carry distance."""
 
     step_m: float = 0.05  # gripper travel per control step: DEMO_SIM's speed cap, 0.5 m/s x 0.1 s
+    fold_step_m: float = 0.025  # ...while carrying a fold (half speed: a fast carry throws the cloth past its place)
     approach_m: float = 0.05  # height above a grasp point from which the gripper descends
     grasp_depth_m: float = 0.004  # tip height above the cloth surface when closing (the jaws reach below)
     inset_m: float = 0.02  # grasp this far inside the garment from a border keypoint, so the jaws close on cloth
-    lift_ratio: float = 0.45  # fold lift height per metre of carry distance
-    min_lift_m: float = 0.05
-    max_lift_m: float = 0.25
+    lift_ratio: float = 0.28  # a fold's top height per metre of carry distance
+    min_lift_m: float = 0.03
+    max_lift_m: float = 0.155
+    lay_back_ratio: float = 0.5  # a fold's landing starts this fraction of the carry before the place...
+    lay_height_ratio: float = 0.1  # ...at this fraction of the rise's control height: a shallow landing
     drag_lift_m: float = 0.03  # how high the picked points are carried in an aligning drag
     place_m: float = 0.012  # release height above the target's cloth surface
     retreat_m: float = 0.06  # rise after releasing
@@ -239,6 +255,16 @@ def _reflect(
     return out
 
 
+def _mirror(v: np.ndarray, direction_xy: np.ndarray, across: bool) -> np.ndarray:
+    """``v`` mirrored in the table plane: across the line perpendicular to ``direction_xy`` (a fold carrying a
+    point along ``direction_xy``), or across a line along ``direction_xy`` (a fold about that line)."""
+    n = direction_xy / max(np.linalg.norm(direction_xy), 1e-9)
+    along = (v[:2] @ n) * n
+    out = np.array(v, float)
+    out[:2] = v[:2] - 2 * along if across else 2 * along - v[:2]
+    return out
+
+
 def _rigid_2d(src: np.ndarray, dst: np.ndarray) -> tuple[float, np.ndarray]:
     """Rotation angle and translation of the best 2D rigid motion taking the points ``src`` onto ``dst``."""
     cs, cd = src.mean(axis=0), dst.mean(axis=0)
@@ -281,19 +307,28 @@ def plan_move(
         inward = (centre - p) * (1, 1, 0)
         inset = inward / max(np.linalg.norm(inward), 1e-9) * motion.inset_m
         target = target_of[name]
+        # where the grasped point (inset from the keypoint) lands: a fold carries the inset over with it, mirrored
+        # like the cloth (so the point lands inside the target's edge, not past it); a drag shifts it along
         if isinstance(target, At):
             q = point_of(keypoints, target.keypoint)
+            landed = q + _mirror(inset, (q - p)[:2], across=True)
         elif isinstance(target, Reflect):
             a, b = point_of(keypoints, target.a), point_of(keypoints, target.b)
             q = _reflect(p, a, b, target.max_past_m, centre)
+            landed = q + (inset if np.array_equal(q, p) else _mirror(inset, (b - a)[:2], across=False))
+        elif isinstance(target, FoldOnto):
+            a, b = point_of(keypoints, target.a), point_of(keypoints, target.b)
+            q = b + _mirror(p - a, (b - a)[:2], across=True)  # p's offset from a, mirrored, taken to b
+            landed = q + _mirror(inset, (b - a)[:2], across=True)
         else:
             q = np.array([*point_of(layout, name), 0.0])
+            landed = q + inset
         offset = np.zeros(3) if pick_offsets_m is None else np.asarray(pick_offsets_m.get(g, np.zeros(3)))
         pick[g] = p + inset + offset * (1, 1, 0) + (0, 0, motion.grasp_depth_m)
         if vertices_m is not None:
             top = _surface(vertices_m, pick[g], motion.surface_radius_m, p[2]) + motion.grasp_depth_m
             pick[g][2] = float(np.clip(top, pick[g][2], p[2] + motion.max_above_keypoint_m))
-        place[g] = (q + inset) * (1, 1, 0) + (0, 0, max(q[2], 0.0) + motion.place_m)
+        place[g] = landed * (1, 1, 0) + (0, 0, max(q[2], 0.0) + motion.place_m)
         pick[g][2] = max(pick[g][2], motion.grasp_depth_m)
     if not (move.drag or move.hang) and len(assignment) > 1:
         # a pick that is already where the fold would lay it (a cuff crumpled inwards) is left lying: grasping
@@ -357,12 +392,23 @@ _DENSE = 400  # samples of a carry path before resampling by arc length
 
 
 def _arc(plan, here, closed, active, pick, place, motion: MotionConfig) -> None:
-    """Lift, carry and lay down along a half-sine arc whose height follows the longest carry."""
+    """Carry a fold along a cubic Bezier that rises straight up from the pick and comes down onto the place at a
+    shallow angle from behind it, the way a towel is laid: the cloth hanging below the grippers is laid down
+    behind them instead of buckling under them (a steep landing rolled a trouser leg over outwards). The top
+    of the arc is at the lift height, which follows the longest carry; the carry runs at ``fold_step_m`` per
+    step, as a fast one throws the hanging cloth past its place."""
     distance = max(np.linalg.norm((place[g] - pick[g])[:2]) for g in active)
-    height = motion.lift_for(distance)
     u = np.linspace(0.0, 1.0, _DENSE)[:, None]
-    paths = {g: pick[g] + (place[g] - pick[g]) * u + np.outer(np.sin(np.pi * u), (0, 0, height)) for g in active}
-    _carry(plan, here, closed, paths, motion.step_m)
+    bernstein = ((1 - u) ** 3, 3 * (1 - u) ** 2 * u, 3 * (1 - u) * u**2, u**3)
+    bump = bernstein[1] + motion.lay_height_ratio * bernstein[2]  # the control points' share of the height
+    control_m = motion.lift_for(distance) / float(bump.max())  # control height that puts the top at the lift
+    paths = {}
+    for g in active:
+        back = (place[g] - pick[g]) * (1, 1, 0) * motion.lay_back_ratio
+        controls = (pick[g], pick[g] + (0, 0, control_m),
+                    place[g] - back + (0, 0, motion.lay_height_ratio * control_m), place[g])  # fmt: skip
+        paths[g] = sum(b * c for b, c in zip(bernstein, controls))
+    _carry(plan, here, closed, paths, motion.fold_step_m)
 
 
 def _carry(plan, here, closed, paths: dict[str, np.ndarray], step_m: float) -> None:

@@ -7,7 +7,7 @@ from scipy.spatial.transform import Rotation
 from stages.folding.metric import FoldMetricConfig, aligned_distance
 from stages.folding.monitor import GraspMonitor
 from stages.folding.plans import (
-    PARK_M, STRATEGIES, Canonical, MotionConfig, Move, _reflect, _rigid_2d, _rotate, assign_grippers, canonical_layout, needed,
+    PARK_M, STRATEGIES, At, Canonical, FoldOnto, MotionConfig, Move, _reflect, _rigid_2d, _rotate, assign_grippers, canonical_layout, needed,
     plan_move, strategy_for,
 )  # fmt: skip
 from stages.garments import DEFAULT_TEMPLATES_DIR
@@ -79,6 +79,37 @@ def test_fold_plan_waypoints(tshirt):
     top = max(w.positions["left"][2] for w in bottom.waypoints if w.phase == "carry")
     distance = np.linalg.norm((bottom.place_m["left"] - bottom.pick_m["left"])[:2])
     assert top == pytest.approx(bottom.pick_m["left"][2] + MOTION.lift_for(distance), abs=0.01)
+
+
+def test_a_fold_lays_the_grasped_point_inside_the_target_edge_mirrored_like_the_cloth():
+    """A pick inset 2 cm inwards from a corner lands inset from its target the way the fold mirrors the cloth
+    (inside the target's edge), whether the target is a keypoint or the fold of one point onto another."""
+    kp = {"a": np.array([-0.3, 0.0, 0.0]), "b": np.array([0.3, 0.0, 0.0]), "c": np.array([0.0, 0.4, 0.0]),
+          "d": np.array([0.0, -0.4, 0.0])}  # fmt: skip
+    grippers = {g: PARK_M for g in ("left", "right")}
+    for target in (At("b"), FoldOnto("a", "b"), FoldOnto("a|c|d", "b|c|d")):
+        plan = plan_move(Move("fold", ("a",), (target,)), kp, grippers, {}, MOTION)
+        np.testing.assert_allclose(plan.pick_m["left"][:2], (-0.3 + MOTION.inset_m, 0.0), atol=1e-12)
+        np.testing.assert_allclose(plan.place_m["left"][:2], (0.3 - MOTION.inset_m, 0.0), atol=1e-12)
+    # FoldOnto: mirrored across the line halfway between the two points, square to them
+    plan = plan_move(Move("fold", ("c",), (FoldOnto("d", "c"),)), kp, grippers, {}, MOTION)
+    np.testing.assert_allclose(plan.place_m["left"][:2], (0.0, -0.4 + MOTION.inset_m), atol=1e-12)
+
+
+def test_a_fold_rises_steeply_and_lands_shallowly_at_fold_speed(tshirt):
+    """The carry of a fold goes up nearly vertically and comes down onto its place at a shallow angle from
+    behind (the hanging cloth is laid down behind the grippers), never faster than fold_step_m per step."""
+    kp = flat_keypoints(tshirt)
+    grippers = {"left": np.array([0.0, 0.0, 0.35]), "right": np.array([0.0, 0.0, 0.35])}
+    plan = plan_move(STRATEGIES["tshirt"][-1], kp, grippers, canonical_layout(tshirt, False), MOTION)
+    carry = np.array([w.positions["left"] for w in plan.waypoints if w.phase == "carry"])
+    steps = np.linalg.norm(np.diff(carry, axis=0), axis=1)
+    assert steps.max() <= MOTION.fold_step_m + 1e-9 and len(carry) > 1.5 * np.sum(steps) / MOTION.step_m
+    rise, land = carry[1] - carry[0], plan.place_m["left"] - carry[-3]
+    assert rise[2] > 2 * np.linalg.norm(rise[:2])  # up, not across
+    assert -land[2] < 0.5 * np.linalg.norm(land[:2])  # coming down at under about 27 degrees
+    toward = (plan.place_m["left"] - plan.pick_m["left"])[:2]
+    assert land[:2] @ toward > 0  # from behind the place, moving on in the carry's direction
 
 
 def test_aligning_drag_ends_on_the_flat_layout(tshirt):
