@@ -162,7 +162,8 @@ class MotionConfig:
     """Sizes of the scripted motions. Lengths in metres; lift heights scale with the carry distance."""
 
     step_m: float = 0.05  # gripper travel per control step: DEMO_SIM's speed cap, 0.5 m/s x 0.1 s
-    fold_step_m: float = 0.025  # ...while carrying a fold (half speed: a fast carry throws the cloth past its place)
+    fold_step_m: float = 0.025  # ...while a fold comes down from its top (half speed: a fast landing throws the
+    # cloth past its place)
     approach_m: float = 0.05  # height above a grasp point from which the gripper descends
     grasp_depth_m: float = 0.004  # tip height above the cloth surface when closing (the jaws reach below)
     inset_m: float = 0.02  # grasp this far inside the garment from a border keypoint, so the jaws close on cloth
@@ -395,8 +396,8 @@ def _arc(plan, here, closed, active, pick, place, motion: MotionConfig) -> None:
     """Carry a fold along a cubic Bezier that rises straight up from the pick and comes down onto the place at a
     shallow angle from behind it, the way a towel is laid: the cloth hanging below the grippers is laid down
     behind them instead of buckling under them (a steep landing rolled a trouser leg over outwards). The top
-    of the arc is at the lift height, which follows the longest carry; the carry runs at ``fold_step_m`` per
-    step, as a fast one throws the hanging cloth past its place."""
+    of the arc is at the lift height, which follows the longest carry; from there down the carry runs at
+    ``fold_step_m`` per step, as a fast landing throws the hanging cloth past its place."""
     distance = max(np.linalg.norm((place[g] - pick[g])[:2]) for g in active)
     u = np.linspace(0.0, 1.0, _DENSE)[:, None]
     bernstein = ((1 - u) ** 3, 3 * (1 - u) ** 2 * u, 3 * (1 - u) * u**2, u**3)
@@ -408,7 +409,9 @@ def _arc(plan, here, closed, active, pick, place, motion: MotionConfig) -> None:
         controls = (pick[g], pick[g] + (0, 0, control_m),
                     place[g] - back + (0, 0, motion.lay_height_ratio * control_m), place[g])  # fmt: skip
         paths[g] = sum(b * c for b, c in zip(bernstein, controls))
-    _carry(plan, here, closed, paths, motion.fold_step_m)
+    top = int(np.argmax(bump))
+    _carry(plan, here, closed, {g: p[: top + 1] for g, p in paths.items()}, motion.step_m)
+    _carry(plan, here, closed, {g: p[top:] for g, p in paths.items()}, motion.fold_step_m)
 
 
 def _carry(plan, here, closed, paths: dict[str, np.ndarray], step_m: float) -> None:

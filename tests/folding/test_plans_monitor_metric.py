@@ -98,13 +98,16 @@ def test_a_fold_lays_the_grasped_point_inside_the_target_edge_mirrored_like_the_
 
 def test_a_fold_rises_steeply_and_lands_shallowly_at_fold_speed(tshirt):
     """The carry of a fold goes up nearly vertically and comes down onto its place at a shallow angle from
-    behind (the hanging cloth is laid down behind the grippers), never faster than fold_step_m per step."""
+    behind (the hanging cloth is laid down behind the grippers), from its top at no more than fold_step_m per
+    step."""
     kp = flat_keypoints(tshirt)
     grippers = {"left": np.array([0.0, 0.0, 0.35]), "right": np.array([0.0, 0.0, 0.35])}
     plan = plan_move(STRATEGIES["tshirt"][-1], kp, grippers, canonical_layout(tshirt, False), MOTION)
     carry = np.array([w.positions["left"] for w in plan.waypoints if w.phase == "carry"])
     steps = np.linalg.norm(np.diff(carry, axis=0), axis=1)
-    assert steps.max() <= MOTION.fold_step_m + 1e-9 and len(carry) > 1.5 * np.sum(steps) / MOTION.step_m
+    top = int(np.argmax(carry[:, 2]))
+    assert steps.max() <= MOTION.step_m + 1e-9 and steps[: top - 1].max() > MOTION.fold_step_m  # up at full speed
+    assert steps[top + 1 :].max() <= MOTION.fold_step_m + 1e-9  # down at fold speed
     rise, land = carry[1] - carry[0], plan.place_m["left"] - carry[-3]
     assert rise[2] > 2 * np.linalg.norm(rise[:2])  # up, not across
     assert -land[2] < 0.5 * np.linalg.norm(land[:2])  # coming down at under about 27 degrees
