@@ -132,7 +132,8 @@ _HANG_BY_SHOULDERS = _hang_by("hang by the shoulders", ("shoulder_left", "should
 _FLATTEN_TOP = (_HANG_BY_SHOULDERS, _align("waist_left", "waist_right", skip_within_m=0.15))
 
 #: The stacked legs fold up in half: the middle of the leg openings onto the middle of the waist
-_LEGS_UP = FoldOnto("leg_left_outer|leg_left_inner|leg_right_outer|leg_right_inner", "waist_left|waist_right|waist_front")
+_LEGS_UP = FoldOnto("leg_left_outer|leg_left_inner|leg_right_outer|leg_right_inner",
+                    "waist_left|waist_right|waist_front")
 
 STRATEGIES: Mapping[str, tuple[Move, ...]] = {
     "tshirt": (*_ALIGN_TOP, *_FLATTEN_TOP, _ALIGN_SLEEVES, _sleeves(0.08), _BOTTOM_UP),

@@ -200,8 +200,7 @@ class ClothEnv:
             self._last_motion_m = self.solver.step(
                 (starts["left"], starts["right"]), (ends["left"], ends["right"]), dt, cfg.substeps, searches, damping,
                 cfg.gravity_m_s2, m.thickness_m, cfg.self_collision, m.friction_static, m.friction_dynamic,
-                m.friction_cloth, edge,
-                _STILL * m.thickness_m,
+                m.friction_cloth, edge, _STILL * m.thickness_m,
             )
             self.time_s += cfg.control_dt_s
 

@@ -229,7 +229,8 @@ class ClothSolver:
         return largest
 
     def _step_parallel(self, n, n_faces, dt, substeps, every, damping_factor, gravity, left0, right0, left1, right1,
-                       thickness, self_collision, mu_static, mu_dynamic, mu_cloth, cell, still, max_reach) -> float:  # fmt: skip
+                       thickness, self_collision, mu_static, mu_dynamic, mu_cloth, cell, still,
+                       max_reach) -> float:  # fmt: skip
         """The same as :meth:`_step_serial`, one kernel per phase so that each phase's loops run in parallel."""
         self._begin_step_kernel(n, left1 - left0, right1 - right0)
         for s in range(substeps):

@@ -318,8 +318,8 @@ def _sliding_travel_m(env: ClothEnv, mu_cloth: float) -> tuple[float, float]:
     env.solver.v.from_numpy(velocity)
     park, dt = np.array(PARK), 0.05 / 20
     for _ in range(2):
-        env.solver.step((park, park), (park, park), dt, 20, 6, np.exp(-m.damping_per_s * dt), 9.81, t, True, m.friction_static,
-                        m.friction_dynamic, mu_cloth, 2 * spacing, 0.1 * t)  # fmt: skip
+        env.solver.step((park, park), (park, park), dt, 20, 6, np.exp(-m.damping_per_s * dt), 9.81, t, True,
+                        m.friction_static, m.friction_dynamic, mu_cloth, 2 * spacing, 0.1 * t)  # fmt: skip
     travel = env.solver.positions()[:, 0] - x[:, 0]
     return float(travel[side * side :].mean()), float(travel[: side * side].mean())
 
