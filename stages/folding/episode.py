@@ -161,11 +161,12 @@ def run_episode(
         elif good and recovering and not monitor.armed:
             recovering, mode_stage = False, RESUMED
     completed = expert.done and not blown_up
+    settle, pad = (0, 0) if blown_up else (config.settle_steps, config.pad_steps)  # nothing more on a blown-up state
     park = make_action(PARK_M, False, PARK_M, False)
-    for _ in range(0 if blown_up else config.settle_steps):
+    for _ in range(settle):
         obs = execute(park, RECOVERY if recovering else mode_stage)
     final = obs.vertices.copy()
-    for _ in range(0 if blown_up else config.pad_steps):
+    for _ in range(pad):
         obs = execute(park, RECOVERY if recovering else mode_stage)
     stages_arr = np.asarray(stages, dtype=np.int64)
     return Episode(
@@ -173,7 +174,7 @@ def run_episode(
         states=np.asarray(states, np.float32).reshape(-1, STATE_DIM),
         actions=np.asarray(actions, np.float32).reshape(-1, ACTION_DIM), stages=stages_arr,
         weights=(stages_arr != BAD).astype(np.float32), final_vertices=final, failures=failures,
-        completed=completed, padded=0 if blown_up else config.pad_steps, diverged=blown_up,
+        completed=completed, padded=pad, diverged=blown_up,
     )  # fmt: skip
 
 

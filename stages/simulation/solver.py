@@ -214,8 +214,7 @@ class ClothSolver:
     def _step_serial(self, n: ti.i32, n_faces: ti.i32, dt: ti.f32, substeps: ti.i32, every: ti.i32,
                      damping_factor: ti.f32, gravity: ti.f32, left0: vec3, right0: vec3, left1: vec3, right1: vec3,
                      thickness: ti.f32, self_collision: ti.i32, mu_static: ti.f32, mu_dynamic: ti.f32, mu_cloth: ti.f32,
-                     cell: ti.f32,
-                     still: ti.f32, max_reach: ti.f32) -> ti.f32:  # fmt: skip
+                     cell: ti.f32, still: ti.f32, max_reach: ti.f32) -> ti.f32:  # fmt: skip
         self._begin_step(n, left1 - left0, right1 - right0)
         ti.loop_config(serialize=True)
         for s in range(substeps):

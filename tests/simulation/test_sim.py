@@ -237,12 +237,17 @@ def test_a_blown_up_fold_does_not_stall_the_collision_search():
         worker.join()
 
 
+def _padded(solver, rows: np.ndarray) -> np.ndarray:
+    """Per-vertex rows padded to the solver's capacity, for writing a field directly."""
+    out = np.zeros((solver.max_vertices, 3), np.float32)
+    out[: len(rows)] = rows
+    return out
+
+
 def _searched_pairs(env: ClothEnv, x: np.ndarray) -> set[tuple[int, int]]:
     """(vertex, face) candidate pairs of a fresh collision search with the cloth at ``x`` and still."""
     solver, thickness = env.solver, env.material.thickness_m
-    padded = np.zeros((solver.max_vertices, 3), np.float32)
-    padded[: len(x)] = x
-    solver.x.from_numpy(padded)
+    solver.x.from_numpy(_padded(solver, x))
     solver.n_candidates.fill(0)
     solver.assume_motion(0.0)
     solver.x_ref.fill(np.inf)  # every vertex active: nothing is kept from an earlier search
@@ -270,7 +275,6 @@ def test_a_far_flung_vertex_coarsens_the_collision_grid_without_losing_pairs(env
     assert {p for p in reference if p[0] != far and p[1] not in touching} <= _searched_pairs(env, blown)
 
 
-
 def test_grasping_squeezed_layers_does_not_fling_the_cloth(env):
     """The jaws hold both layers of a stack pressed closer than the collision thickness: each held vertex keeps
     pushing on the held faces below it, and where a face's only free corner has a small barycentric weight that
@@ -283,10 +287,8 @@ def test_grasping_squeezed_layers_does_not_fling_the_cloth(env):
         x = env.reset(mesh, 0, ResetOptions(perfect=True, settle_steps=0)).vertices.copy()
         layer = np.sign(x[:, 2] - x[:, 2].mean())
         x[:, 2] = env.material.thickness_m * (0.5 + 0.2 * layer)  # the layers 0.4 thickness apart
-        padded = np.zeros((env.solver.max_vertices, 3), np.float32)
-        padded[: len(x)] = x
-        env.solver.x.from_numpy(padded)
-        env.solver.x_prev.from_numpy(padded)
+        env.solver.x.from_numpy(_padded(env.solver, x))
+        env.solver.x_prev.from_numpy(_padded(env.solver, x))
         tip = x[rng.integers(len(x))] * (1, 1, 0) + (0, 0, 0.01)
         env.grippers["left"].position = tip.copy()
         env.step(make_action(tip, True, home, False))
@@ -313,9 +315,9 @@ def _sliding_travel_m(env: ClothEnv, mu_cloth: float) -> tuple[float, float]:
     x = np.vstack([flat + (0, 0, 0.5 * t), flat + (0.0, 0.0, 1.5 * t)])
     env.solver.load(build_topology(rest, np.vstack([sheet, sheet + side * side])), x, m.mass_per_area_kg_m2,
                     m.stretch_compliance_m_per_n, m.bend_compliance_m_per_n)  # fmt: skip
-    velocity = np.zeros((env.solver.max_vertices, 3), np.float32)
-    velocity[side * side : 2 * side * side, 0] = 0.3
-    env.solver.v.from_numpy(velocity)
+    thrown = np.zeros_like(x)
+    thrown[side * side :, 0] = 0.3
+    env.solver.v.from_numpy(_padded(env.solver, thrown))
     park, dt = np.array(PARK), 0.05 / 20
     for _ in range(2):
         env.solver.step((park, park), (park, park), dt, 20, 6, np.exp(-m.damping_per_s * dt), 9.81, t, True,
