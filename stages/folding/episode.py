@@ -145,7 +145,7 @@ def run_episode(
         obs = execute(action, RECOVERY if recovering else mode_stage)
         if waypoint.phase == "close":
             close_step = len(actions) - 1
-            monitor.arm(dict(plan.assignment), dict(plan.pick_m))
+            monitor.arm(dict(plan.assignment), dict(plan.pick_m), obs.keypoints)
         if not monitor.armed:
             continue
         good, failed = monitor.check(obs)

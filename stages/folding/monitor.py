@@ -3,28 +3,33 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Mapping
 
 import numpy as np
 
 from stages.simulation.env import Observation
 
-from .plans import point_of
+from .plans import MIDPOINT, point_of
 
 
 @dataclass(frozen=True)
 class MonitorConfig:
-    rise_m: float = 0.015  # the grasp is judged once the closed gripper has risen this far above its grasp point
-    follow_m: float = 0.04  # ...and the target keypoint must then be within this distance of the gripper tip
-    #: ...or once it has carried this far across the table (a drag that starts on a heap and goes down never rises;
-    #: twice follow_m, so a keypoint left behind is judged missed)
+    rise_m: float = 0.015  # a grasp is judged once the closed gripper has risen this far above its grasp point
+    #: ...or carried it this far across the table (a drag that starts on a heap and goes down never rises; twice
+    #: follow_m, so a keypoint left behind is judged missed)
     carry_m: float = 0.08
+    follow_m: float = 0.04  # it held if its target keypoint is then within this distance of the gripper tip
+    #: a midpoint target (see :meth:`GraspMonitor.check`) also held if it moved at least this share of the
+    #: gripper's travel across the table since the close
+    midpoint_follow_ratio: float = 0.5
 
 
 @dataclass
 class GraspWatch:
-    """Grasps closed in the current move, waiting to be judged: gripper -> (keypoint, grasp point)."""
+    """Grasps closed in the current move, waiting to be judged: gripper -> (keypoint, grasp point, where the
+    keypoint was at the close)."""
 
-    pending: dict[str, tuple[str, np.ndarray]] = field(default_factory=dict)
+    pending: dict[str, tuple[str, np.ndarray, np.ndarray]] = field(default_factory=dict)
 
 
 class GraspMonitor:
@@ -32,9 +37,11 @@ class GraspMonitor:
         self.config = config
         self.watch = GraspWatch()
 
-    def arm(self, assignment: dict[str, str], picks: dict[str, np.ndarray]) -> None:
-        """Start watching the grasps just closed (gripper -> keypoint, gripper -> grasp point)."""
-        self.watch.pending = {g: (k, np.asarray(picks[g], float)) for g, k in assignment.items()}
+    def arm(self, assignment: dict[str, str], picks: dict[str, np.ndarray], keypoints: Mapping[str, np.ndarray]):
+        """Start watching the grasps just closed (gripper -> keypoint, gripper -> grasp point, the keypoints now)."""
+        self.watch.pending = {
+            g: (k, np.asarray(picks[g], float), point_of(keypoints, k)) for g, k in assignment.items()
+        }
 
     @property
     def armed(self) -> bool:
@@ -43,21 +50,35 @@ class GraspMonitor:
     def check(self, obs: Observation) -> tuple[list[str], list[str]]:
         """(grippers whose grasp just proved good, grippers whose grasp failed); judged grasps stop being watched.
 
-        A grasp fails when the gripper is open again without having lifted or carried it, or when, risen
-        ``rise_m`` or carried ``carry_m`` across the table, its target keypoint did not come along."""
+        A grasp is judged once the gripper has risen ``rise_m`` above its grasp point or carried it ``carry_m``
+        across the table; it held when its target keypoint came along, to within ``follow_m`` of the gripper tip
+        (a grasp a few centimetres off a corner lifts the corner too, but hanging: judged failed). A gripper open
+        again before that failed.
+
+        A midpoint target (``a|b``, the middle of a cuff) is no point of the cloth: lifting the cloth there leaves
+        ``a`` and ``b`` on the table, so their mean neither rises nor comes near a gripper high above it. It is
+        judged in the table plane only, once carried ``carry_m`` or when the gripper opens (a short fold), and
+        held also when it moved ``midpoint_follow_ratio`` times as far as the gripper: a fold lays a cuff's middle
+        past the gripper while its corners lag behind.
+        """
         good, failed = [], []
-        for g, (keypoint, pick) in list(self.watch.pending.items()):
+        for g, (keypoint, pick, start) in list(self.watch.pending.items()):
             gripper = obs.grippers[g]
-            if not gripper.closed:
-                failed.append(g)
-            elif (
-                gripper.position[2] - pick[2] >= self.config.rise_m
-                or np.linalg.norm((gripper.position - pick)[:2]) >= self.config.carry_m
-            ):
-                gap = float(np.linalg.norm(point_of(obs.keypoints, keypoint) - gripper.position))
-                (good if gap <= self.config.follow_m else failed).append(g)
+            now = point_of(obs.keypoints, keypoint)
+            midpoint = MIDPOINT in keypoint
+            axes = slice(0, 2) if midpoint else slice(0, 3)  # the coordinates judged
+            carried = np.linalg.norm((gripper.position - pick)[:2]) >= self.config.carry_m
+            risen = not midpoint and gripper.position[2] - pick[2] >= self.config.rise_m
+            if gripper.closed and not (carried or risen):
+                continue  # too early to judge
+            if not gripper.closed and not midpoint:
+                failed.append(g)  # let go before it could be judged
             else:
-                continue
+                followed = np.linalg.norm((now - gripper.position)[axes]) <= self.config.follow_m
+                if midpoint:  # ...or drawn along, a share of the way
+                    moved, travel = np.linalg.norm((now - start)[:2]), np.linalg.norm((gripper.position - pick)[:2])
+                    followed = followed or moved >= self.config.midpoint_follow_ratio * travel
+                (good if followed else failed).append(g)
             del self.watch.pending[g]
         return good, failed
 

@@ -147,28 +147,58 @@ def test_hanging_lift_clears_the_table_and_lays_down_on_the_layout():
         assert np.linalg.norm(plan.place_m[g][:2] - layout[name]) <= MOTION.inset_m + 1e-9
 
 
-def _obs(tip, closed, keypoint):
+def _obs(tip, closed, keypoints):
     view = GripperView("left", np.asarray(tip, float), closed, np.zeros(0, np.int64), closed)
     other = GripperView("right", np.array([0, 0, 0.35]), False, np.zeros(0, np.int64), False)
-    return Observation(0.0, np.zeros((1, 3)), {"waist_left": np.asarray(keypoint, float)}, {"left": view, "right": other}, False)
+    points = {k: np.asarray(v, float) for k, v in keypoints.items()}
+    return Observation(0.0, np.zeros((1, 3)), points, {"left": view, "right": other}, False)
 
 
-def test_monitor_judges_grasps_from_keypoints_and_gripper_state():
-    pick = np.array([0.1, 0.0, 0.006])
-    for tip, closed, keypoint, expected in [
+def _judge(target, at_close, tip, closed, now):
+    """(good, failed, still armed) for one grasp at (0.1, 0, 0.006), closed with the keypoints ``at_close``."""
+    monitor = GraspMonitor()
+    monitor.arm({"left": target}, {"left": np.array([0.1, 0.0, 0.006])}, at_close)
+    good, failed = monitor.check(_obs(tip, closed, now))
+    return good, failed, monitor.armed
+
+
+@pytest.mark.parametrize(
+    "tip, closed, keypoint, expected",
+    [
         ((0.1, 0.0, 0.05), True, (0.1, 0.0, 0.04), "good"),  # risen, the keypoint came along
+        ((0.1, 0.0, 0.06), True, (0.1, 0.05, 0.02), "failed"),  # ...hanging 6 cm off: grasped too far from it
         ((0.1, 0.0, 0.05), True, (0.1, 0.0, 0.002), "failed"),  # risen, the keypoint stayed on the table
         ((0.1, 0.0, 0.01), True, (0.1, 0.0, 0.002), None),  # not risen enough to judge yet
         ((0.1, 0.0, 0.006), False, (0.1, 0.0, 0.002), "failed"),  # opened again
         ((0.2, 0.0, 0.006), True, (0.2, 0.01, 0.002), "good"),  # dragged across the table, not risen: came along
         ((0.2, 0.0, 0.006), True, (0.1, 0.0, 0.002), "failed"),  # ...left behind
         ((0.15, 0.0, 0.006), True, (0.1, 0.0, 0.002), None),  # not carried far enough to judge yet
-    ]:
-        monitor = GraspMonitor()
-        monitor.arm({"left": "waist_left"}, {"left": pick})
-        good, failed = monitor.check(_obs(tip, closed, keypoint))
-        assert (good, failed) == {"good": (["left"], []), "failed": ([], ["left"]), None: ([], [])}[expected]
-        assert monitor.armed == (expected is None)
+    ],
+)
+def test_monitor_judges_grasps_from_keypoints_and_gripper_state(tip, closed, keypoint, expected):
+    good, failed, armed = _judge("waist_left", {"waist_left": (0.1, 0.0, 0.002)}, tip, closed, {"waist_left": keypoint})
+    assert (good, failed) == {"good": (["left"], []), "failed": ([], ["left"]), None: ([], [])}[expected]
+    assert armed == (expected is None)
+
+
+@pytest.mark.parametrize(
+    "tip, closed, corners, expected",
+    [
+        ((0.1, 0.0, 0.08), True, ((0.1, 0.08, 0.0), (0.1, -0.08, 0.0)), None),  # lifted: the corners stay put
+        ((0.2, 0.0, 0.08), True, ((0.19, 0.07, 0.0), (0.19, -0.07, 0.0)), "good"),  # carried: dragged along
+        ((0.2, 0.0, 0.08), True, ((0.1, 0.08, 0.0), (0.1, -0.08, 0.0)), "failed"),  # ...left behind
+        ((0.14, 0.0, 0.02), False, ((0.14, 0.08, 0.0), (0.14, -0.08, 0.0)), "good"),  # a short fold, laid down
+        ((0.21, 0.0, 0.02), False, ((0.16, 0.08, 0.0), (0.16, -0.08, 0.0)), "good"),  # ...a fold: drawn along
+        ((0.16, 0.0, 0.02), False, ((0.1, 0.08, 0.0), (0.1, -0.08, 0.0)), "failed"),  # ...that left it behind
+    ],
+)
+def test_monitor_judges_a_cuffs_middle_in_the_table_plane(tip, closed, corners, expected):
+    """The middle of a cuff (a midpoint of two corners) stays on the table below a gripper lifting the cuff."""
+    names = ("sleeve_left_top", "sleeve_left_bottom")
+    at_close = {names[0]: (0.1, 0.08, 0.0), names[1]: (0.1, -0.08, 0.0)}
+    good, failed, armed = _judge("|".join(names), at_close, tip, closed, dict(zip(names, corners)))
+    assert (good, failed) == {"good": (["left"], []), "failed": ([], ["left"]), None: ([], [])}[expected]
+    assert armed == (expected is None)
 
 
 def test_metric_is_invariant_to_rigid_motion_and_sensitive_to_a_wrong_fold(tshirt):
