@@ -145,7 +145,7 @@ STRATEGIES: Mapping[str, tuple[Move, ...]] = {
         _align("leg_left_outer", "leg_right_outer"),
         _HANG_BY_LEGS,
         Move("fold left leg onto right", ("waist_left", "leg_left_outer"), (At("waist_right"), At("leg_right_outer"))),
-        Move("fold legs up", ("leg_right_outer", "leg_right_inner"), (_LEGS_UP, _LEGS_UP)),
+        Move("fold legs up", ("leg_left_outer|leg_right_outer", "leg_left_inner|leg_right_inner"), (_LEGS_UP, _LEGS_UP)),
     ),
 }
 DEFAULT_STRATEGY = {"tshirt": "tshirt", "hoodie": "hoodie", "vest": "vest", "trousers": "trousers"}
