@@ -19,17 +19,17 @@ class MonitorConfig:
     #: follow_m, so a keypoint left behind is judged missed)
     carry_m: float = 0.08
     follow_m: float = 0.04  # it held if its target keypoint is then within this distance of the gripper tip
-    #: a midpoint target (see :meth:`GraspMonitor.check`) also held if it moved at least this share of the
-    #: gripper's travel across the table since the close
-    midpoint_follow_ratio: float = 0.5
+    #: a midpoint target that spans cloth (see :meth:`GraspMonitor.check`) also held if it moved at least this
+    #: share of the gripper's travel across the table since the close
+    span_follow_ratio: float = 0.5
 
 
 @dataclass
 class GraspWatch:
     """Grasps closed in the current move, waiting to be judged: gripper -> (keypoint, grasp point, where the
-    keypoint was at the close)."""
+    keypoint was at the close, whether it spans cloth: see :meth:`GraspMonitor.check`)."""
 
-    pending: dict[str, tuple[str, np.ndarray, np.ndarray]] = field(default_factory=dict)
+    pending: dict[str, tuple[str, np.ndarray, np.ndarray, bool]] = field(default_factory=dict)
 
 
 class GraspMonitor:
@@ -40,8 +40,14 @@ class GraspMonitor:
     def arm(self, assignment: dict[str, str], picks: dict[str, np.ndarray], keypoints: Mapping[str, np.ndarray]):
         """Start watching the grasps just closed (gripper -> keypoint, gripper -> grasp point, the keypoints now)."""
         self.watch.pending = {
-            g: (k, np.asarray(picks[g], float), point_of(keypoints, k)) for g, k in assignment.items()
+            g: (k, np.asarray(picks[g], float), point_of(keypoints, k), self._spans(k, keypoints))
+            for g, k in assignment.items()
         }
+
+    def _spans(self, keypoint: str, keypoints: Mapping[str, np.ndarray]) -> bool:
+        """Whether a midpoint's keypoints lie apart (a cuff's corners), not stacked on one another."""
+        parts = [np.asarray(keypoints[k], float) for k in keypoint.split(MIDPOINT)]
+        return max(float(np.linalg.norm(p - np.mean(parts, axis=0))) for p in parts) > self.config.follow_m
 
     @property
     def armed(self) -> bool:
@@ -55,29 +61,29 @@ class GraspMonitor:
         (a grasp a few centimetres off a corner lifts the corner too, but hanging: judged failed). A gripper open
         again before that failed.
 
-        A midpoint target (``a|b``, the middle of a cuff) is no point of the cloth: lifting the cloth there leaves
-        ``a`` and ``b`` on the table, so their mean neither rises nor comes near a gripper high above it. It is
-        judged in the table plane only, once carried ``carry_m`` or when the gripper opens (a short fold), and
-        held also when it moved ``midpoint_follow_ratio`` times as far as the gripper: a fold lays a cuff's middle
+        A midpoint target (``a|b``) whose keypoints lie more than ``follow_m`` apart at the close (the middle of a
+        cuff; not corners stacked by a fold) is no point of the cloth: lifting the cloth there leaves ``a`` and
+        ``b`` on the table, so their mean neither rises nor comes near a gripper high above it. It is judged in
+        the table plane only, once carried ``carry_m`` or when the gripper opens (a short fold), and
+        held also when it moved ``span_follow_ratio`` times as far as the gripper: a fold lays a cuff's middle
         past the gripper while its corners lag behind.
         """
         good, failed = [], []
-        for g, (keypoint, pick, start) in list(self.watch.pending.items()):
+        for g, (keypoint, pick, start, spans) in list(self.watch.pending.items()):
             gripper = obs.grippers[g]
             now = point_of(obs.keypoints, keypoint)
-            midpoint = MIDPOINT in keypoint
-            axes = slice(0, 2) if midpoint else slice(0, 3)  # the coordinates judged
+            axes = slice(0, 2) if spans else slice(0, 3)  # the coordinates judged
             carried = np.linalg.norm((gripper.position - pick)[:2]) >= self.config.carry_m
-            risen = not midpoint and gripper.position[2] - pick[2] >= self.config.rise_m
+            risen = not spans and gripper.position[2] - pick[2] >= self.config.rise_m
             if gripper.closed and not (carried or risen):
                 continue  # too early to judge
-            if not gripper.closed and not midpoint:
+            if not gripper.closed and not spans:
                 failed.append(g)  # let go before it could be judged
             else:
                 followed = np.linalg.norm((now - gripper.position)[axes]) <= self.config.follow_m
-                if midpoint:  # ...or drawn along, a share of the way
+                if spans:  # ...or drawn along, a share of the way
                     moved, travel = np.linalg.norm((now - start)[:2]), np.linalg.norm((gripper.position - pick)[:2])
-                    followed = followed or moved >= self.config.midpoint_follow_ratio * travel
+                    followed = followed or moved >= self.config.span_follow_ratio * travel
                 (good if followed else failed).append(g)
             del self.watch.pending[g]
         return good, failed

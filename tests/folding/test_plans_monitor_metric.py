@@ -201,6 +201,15 @@ def test_monitor_judges_a_cuffs_middle_in_the_table_plane(tip, closed, corners, 
     assert armed == (expected is None)
 
 
+def test_monitor_judges_stacked_corners_like_one_corner():
+    """Leg corners stacked by a fold (their midpoint is cloth) are judged on the lift, in 3D."""
+    names = ("leg_left_outer", "leg_right_outer")
+    at_close = {names[0]: (0.1, 0.01, 0.01), names[1]: (0.1, -0.01, 0.004)}
+    lifted = {names[0]: (0.1, 0.01, 0.04), names[1]: (0.1, -0.01, 0.035)}
+    assert _judge("|".join(names), at_close, (0.1, 0.0, 0.06), True, lifted)[:2] == (["left"], [])
+    assert _judge("|".join(names), at_close, (0.1, 0.0, 0.06), True, at_close)[:2] == ([], ["left"])
+
+
 def test_metric_is_invariant_to_rigid_motion_and_sensitive_to_a_wrong_fold(tshirt):
     rng = np.random.default_rng(0)
     v = tshirt.vertices
