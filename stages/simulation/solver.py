@@ -205,7 +205,7 @@ class ClothSolver:
         every = max(1, substeps // searches)
         cell = max(cell, 0.5 * max_reach)  # a vertex's box is at most two cells wide (_CELLS_PER_VERTEX)
         args = (self.n_vertices, self.n_faces, dt, substeps, every, damping_factor, gravity, *starts, *ends,
-                thickness, int(self_collision), mu_static, mu_dynamic, mu_cloth, cell, still, max_reach)  # fmt: skip
+                thickness, bool(self_collision), mu_static, mu_dynamic, mu_cloth, cell, still, max_reach)  # fmt: skip
         if _SERIAL:
             return self._step_serial(*args)
         return self._step_parallel(*args)
@@ -213,14 +213,15 @@ class ClothSolver:
     @ti.kernel
     def _step_serial(self, n: ti.i32, n_faces: ti.i32, dt: ti.f32, substeps: ti.i32, every: ti.i32,
                      damping_factor: ti.f32, gravity: ti.f32, left0: vec3, right0: vec3, left1: vec3, right1: vec3,
-                     thickness: ti.f32, self_collision: ti.i32, mu_static: ti.f32, mu_dynamic: ti.f32, mu_cloth: ti.f32,
-                     cell: ti.f32, still: ti.f32, max_reach: ti.f32) -> ti.f32:  # fmt: skip
+                     thickness: ti.f32, self_collision: ti.template(), mu_static: ti.f32, mu_dynamic: ti.f32,
+                     mu_cloth: ti.f32, cell: ti.f32, still: ti.f32, max_reach: ti.f32) -> ti.f32:  # fmt: skip
         self._begin_step(n, left1 - left0, right1 - right0)
         ti.loop_config(serialize=True)
         for s in range(substeps):
-            if self_collision != 0 and s % every == 0:
-                if self._mark_active(n, every / substeps, still, 0.5 * max_reach, 0.25 * max_reach) > 0:
-                    self._find_candidates(n, n_faces, cell, thickness, max_reach)
+            if ti.static(self_collision):
+                if s % every == 0:
+                    if self._mark_active(n, every / substeps, still, 0.5 * max_reach, 0.25 * max_reach) > 0:
+                        self._find_candidates(n, n_faces, cell, thickness, max_reach)
             u = (s + 1) / substeps
             self._substep(n, dt, damping_factor, gravity, left0 + u * (left1 - left0), right0 + u * (right1 - right0),
                           thickness, self_collision, mu_static, mu_dynamic, mu_cloth)  # fmt: skip
@@ -259,7 +260,7 @@ class ClothSolver:
 
     @ti.kernel
     def _substep_kernel(self, n: ti.i32, dt: ti.f32, damping_factor: ti.f32, gravity: ti.f32, left: vec3,
-                        right: vec3, thickness: ti.f32, self_collision: ti.i32, mu_static: ti.f32,
+                        right: vec3, thickness: ti.f32, self_collision: ti.template(), mu_static: ti.f32,
                         mu_dynamic: ti.f32, mu_cloth: ti.f32):  # fmt: skip
         self._substep(n, dt, damping_factor, gravity, left, right, thickness, self_collision, mu_static, mu_dynamic,
                       mu_cloth)
@@ -271,8 +272,8 @@ class ClothSolver:
 
     # ---- one substep ---------------------------------------------------------------------------------------
     @ti.func
-    def _substep(self, n, dt, damping_factor, gravity, left, right, thickness, self_collision, mu_static, mu_dynamic,
-                 mu_cloth):
+    def _substep(self, n, dt, damping_factor, gravity, left, right, thickness, self_collision: ti.template(),
+                 mu_static, mu_dynamic, mu_cloth):
         ti.loop_config(serialize=_SERIAL)
         for i in range(n):  # predict
             self.x_prev[i] = self.x[i]
@@ -297,7 +298,8 @@ class ClothSolver:
                     self.x[i] += self.w[i] * step
                     self.x[j] -= self.w[j] * step
 
-        if self_collision:
+        # a compile-time branch: loops inside a run-time `if` would not be outermost, so never parallel
+        if ti.static(self_collision):
             ti.loop_config(serialize=_SERIAL)
             for i in range(n):
                 self.dx[i] = ti.Vector([0.0, 0.0, 0.0])
