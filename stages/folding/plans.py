@@ -131,9 +131,12 @@ _CORNERS = ("shoulder_left", "shoulder_right", "waist_left", "waist_right")
 _HANG_BY_SHOULDERS = _hang_by("hang by the shoulders", ("shoulder_left", "shoulder_right"), _CORNERS)
 _FLATTEN_TOP = (_HANG_BY_SHOULDERS, _align("waist_left", "waist_right", skip_within_m=0.15))
 
-#: The stacked legs fold up in half: the middle of the leg openings onto the middle of the waist
+#: The stacked legs fold up in half: the middle of the leg openings onto the middle of the waist...
 _LEGS_UP = FoldOnto("leg_left_outer|leg_left_inner|leg_right_outer|leg_right_inner",
                     "waist_left|waist_right|waist_front")
+#: ...grasped at the middles of the corner pairs the leg fold stacked (left on right), so that the jaws take both
+#: legs where the top one lies a little off
+_STACKED_LEG_ENDS = ("leg_left_outer|leg_right_outer", "leg_left_inner|leg_right_inner")
 
 STRATEGIES: Mapping[str, tuple[Move, ...]] = {
     "tshirt": (*_ALIGN_TOP, *_FLATTEN_TOP, _ALIGN_SLEEVES, _sleeves(0.08), _BOTTOM_UP),
@@ -145,7 +148,7 @@ STRATEGIES: Mapping[str, tuple[Move, ...]] = {
         _align("leg_left_outer", "leg_right_outer"),
         _HANG_BY_LEGS,
         Move("fold left leg onto right", ("waist_left", "leg_left_outer"), (At("waist_right"), At("leg_right_outer"))),
-        Move("fold legs up", ("leg_left_outer|leg_right_outer", "leg_left_inner|leg_right_inner"), (_LEGS_UP, _LEGS_UP)),
+        Move("fold legs up", _STACKED_LEG_ENDS, (_LEGS_UP, _LEGS_UP)),
     ),
 }
 DEFAULT_STRATEGY = {"tshirt": "tshirt", "hoodie": "hoodie", "vest": "vest", "trousers": "trousers"}
