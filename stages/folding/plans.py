@@ -76,14 +76,21 @@ class Move:
     skip_within_m: float | None = None  # skipped when every pick (or watched keypoint) is this close to its place
     watch: tuple[str, ...] = ()  # the keypoints ``skip_within_m`` checks instead of the picks
     hang: bool = False  # lift the picked pair until the garment hangs free, then lay it down along the layout
+    min_turn_deg: float | None = None  # skipped unless the garment lies turned more than this from its layout
 
 
 def needed(move: Move, keypoints: Mapping[str, np.ndarray], layout: Mapping[str, np.ndarray]) -> bool:
     """False for an aligning move whose keypoints (the picks, or the watched ones) already lie within
-    ``skip_within_m`` of their places in the flat layout."""
+    ``skip_within_m`` of their places in the flat layout, or lie turned no more than ``min_turn_deg`` from them."""
+    names = move.watch or move.picks
+    if move.min_turn_deg is not None:
+        here = np.array([point_of(keypoints, k)[:2] for k in names])
+        angle, _ = _rigid_2d(here, np.array([point_of(layout, k) for k in names]))
+        if abs(np.degrees(angle)) <= move.min_turn_deg:
+            return False
     if move.skip_within_m is None:
         return True
-    gaps = [np.linalg.norm(point_of(keypoints, k)[:2] - point_of(layout, k)) for k in move.watch or move.picks]
+    gaps = [np.linalg.norm(point_of(keypoints, k)[:2] - point_of(layout, k)) for k in names]
     return max(gaps) > move.skip_within_m
 
 
@@ -129,6 +136,10 @@ _HANG_BY_LEGS = _hang_by("hang by the legs", ("leg_left_outer", "leg_right_outer
 #: over 15 cm off (only then: otherwise the hang was not needed) is dragged straight again.
 _CORNERS = ("shoulder_left", "shoulder_right", "waist_left", "waist_right")
 _HANG_BY_SHOULDERS = _hang_by("hang by the shoulders", ("shoulder_left", "shoulder_right"), _CORNERS)
+#: A t-shirt lying turned more than 120 degrees is hung by the shoulders first: the shoulder drag would swing it
+#: round on the table, fold its body over and crumple it (every failing start of 40 lay turned over 115 degrees)
+_HANG_TURNED = Move("hang by the shoulders (turned)", ("shoulder_left", "shoulder_right"), (Canonical(), Canonical()),
+                    hang=True, watch=_CORNERS, min_turn_deg=120.0)  # fmt: skip
 _FLATTEN_TOP = (_HANG_BY_SHOULDERS, _align("waist_left", "waist_right", skip_within_m=0.15))
 
 #: The stacked legs fold up in half: the middle of the leg openings onto the middle of the waist...
@@ -139,8 +150,8 @@ _LEGS_UP = FoldOnto("leg_left_outer|leg_left_inner|leg_right_outer|leg_right_inn
 _STACKED_LEG_ENDS = ("leg_left_outer|leg_right_outer", "leg_left_inner|leg_right_inner")
 
 STRATEGIES: Mapping[str, tuple[Move, ...]] = {
-    "tshirt": (*_ALIGN_TOP, *_FLATTEN_TOP, _ALIGN_SLEEVES, _sleeves(0.08), _BOTTOM_UP),
-    "tshirt_lr": (*_ALIGN_TOP, *_FLATTEN_TOP, _ALIGN_SLEEVES, _sleeves(0.08), _LEFT_TO_RIGHT),
+    "tshirt": (_HANG_TURNED, *_ALIGN_TOP, *_FLATTEN_TOP, _ALIGN_SLEEVES, _sleeves(0.08), _BOTTOM_UP),
+    "tshirt_lr": (_HANG_TURNED, *_ALIGN_TOP, *_FLATTEN_TOP, _ALIGN_SLEEVES, _sleeves(0.08), _LEFT_TO_RIGHT),
     "hoodie": (*_ALIGN_TOP, _sleeves(0.08), _BOTTOM_UP),
     "vest": (*_ALIGN_TOP, _BOTTOM_UP),
     "trousers": (

@@ -235,10 +235,21 @@ def test_picks_go_to_grippers_by_side(tshirt):
     assert assign_grippers(one, swapped) == {"left": "waist_right"}
 
 
+def test_a_tshirt_turned_beyond_120_degrees_is_hung_first(tshirt):
+    layout = canonical_layout(tshirt, False)
+    flat = flat_keypoints(tshirt)
+    first = STRATEGIES["tshirt"][0]
+    assert first.hang and first.picks == ("shoulder_left", "shoulder_right")
+    for turn_deg, expected in ((0, False), (90, False), (-110, False), (150, True), (-170, True)):
+        c, s = np.cos(np.radians(turn_deg)), np.sin(np.radians(turn_deg))
+        turned = {k: np.array([c * v[0] - s * v[1] + 0.1, s * v[0] + c * v[1] - 0.05, v[2]]) for k, v in flat.items()}
+        assert needed(first, turned, layout) == expected, turn_deg
+
+
 def test_shoulder_hang_flattens_a_folded_over_tshirt_only(tshirt):
     layout = canonical_layout(tshirt, False)
     flat = flat_keypoints(tshirt)
-    hang = next(m for m in STRATEGIES["tshirt"] if m.hang)
+    hang = next(m for m in STRATEGIES["tshirt"] if m.name == "hang by the shoulders")
     assert hang.picks == ("shoulder_left", "shoulder_right")
     assert not needed(hang, flat, layout)  # a no-op from the flat start
     # the body folded over beyond the shoulders: the waist lies above the shoulders, shoulders in place
