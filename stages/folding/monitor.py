@@ -73,7 +73,8 @@ class GraspMonitor:
             gripper = obs.grippers[g]
             now = point_of(obs.keypoints, keypoint)
             axes = slice(0, 2) if spans else slice(0, 3)  # the coordinates judged
-            carried = np.linalg.norm((gripper.position - pick)[:2]) >= self.config.carry_m
+            travel_xy = float(np.linalg.norm((gripper.position - pick)[:2]))
+            carried = travel_xy >= self.config.carry_m
             risen = not spans and gripper.position[2] - pick[2] >= self.config.rise_m
             if gripper.closed and not (carried or risen):
                 continue  # too early to judge
@@ -82,8 +83,8 @@ class GraspMonitor:
             else:
                 followed = np.linalg.norm((now - gripper.position)[axes]) <= self.config.follow_m
                 if spans:  # ...or drawn along, a share of the way
-                    moved, travel = np.linalg.norm((now - start)[:2]), np.linalg.norm((gripper.position - pick)[:2])
-                    followed = followed or moved >= self.config.span_follow_ratio * travel
+                    moved_xy = float(np.linalg.norm((now - start)[:2]))
+                    followed = followed or moved_xy >= self.config.span_follow_ratio * travel_xy
                 (good if followed else failed).append(g)
             del self.watch.pending[g]
         return good, failed

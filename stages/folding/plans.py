@@ -12,7 +12,7 @@ folded the same way as a front-up one.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Literal, Mapping
 
 import numpy as np
@@ -139,8 +139,8 @@ _CORNERS = ("shoulder_left", "shoulder_right", "waist_left", "waist_right")
 _HANG_BY_SHOULDERS = _hang_by("hang by the shoulders", ("shoulder_left", "shoulder_right"), _CORNERS)
 #: A t-shirt lying turned more than 120 degrees is hung by the shoulders first: the shoulder drag would swing it
 #: round on the table, fold its body over and crumple it (every failing start of 40 lay turned over 115 degrees)
-_HANG_TURNED = Move("hang by the shoulders (turned)", ("shoulder_left", "shoulder_right"), (Canonical(), Canonical()),
-                    hang=True, watch=_CORNERS, min_turn_deg=120.0)  # fmt: skip
+_HANG_TURNED = replace(_HANG_BY_SHOULDERS, name="hang by the shoulders (turned)", skip_within_m=None,
+                       min_turn_deg=120.0)
 _FLATTEN_TOP = (_HANG_BY_SHOULDERS, _align("waist_left", "waist_right", skip_within_m=0.15))
 
 #: The stacked legs fold up in half: the middle of the leg openings onto the middle of the waist...

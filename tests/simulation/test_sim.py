@@ -239,9 +239,9 @@ def test_a_blown_up_fold_does_not_stall_the_collision_search():
 
 def _padded(solver, rows: np.ndarray) -> np.ndarray:
     """Per-vertex rows padded to the solver's capacity, for writing a field directly."""
-    out = np.zeros((solver.max_vertices, 3), np.float32)
-    out[: len(rows)] = rows
-    return out
+    from stages.simulation.solver import _pad  # imported once Taichi runs (the module needs its backend)
+
+    return _pad(rows, solver.max_vertices)
 
 
 def _searched_pairs(env: ClothEnv, x: np.ndarray) -> set[tuple[int, int]]:
