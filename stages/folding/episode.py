@@ -29,9 +29,10 @@ CORRECT, BAD, UNNOTICED, RECOVERY, RESUMED = 1, 2, 3, 4, 5
 STAGE_NAMES = {CORRECT: "correct", BAD: "bad_before_failed_close", UNNOTICED: "until_failure_observed",
                RECOVERY: "expert_recovery", RESUMED: "resumed"}  # fmt: skip
 STATE_DIM = 8  # [l_xyz, l_closed, r_xyz, r_closed], the action's layout
-#: The simulator settings demonstrations run with: 10 Hz control (40 substeps of 2.5 ms), so a fold takes about
-#: as many actions as the paper's (~120), with collision searches as frequent per simulated second as by default.
-DEMO_SIM = SimConfig(control_dt_s=0.1, substeps=40, collision_detections=8)
+#: The simulator settings demonstrations run with: 5 Hz control (80 substeps of 2.5 ms), so a fold takes about as
+#: many actions as the paper's (~120: 104-140 on average by template; at 10 Hz 172-236, and trousers ran into the
+#: 300-step cut-off), with collision searches as frequent per simulated second as by default.
+DEMO_SIM = SimConfig(control_dt_s=0.2, substeps=80, collision_detections=16)
 #: A vertex further than this from the table centre (or not finite) means the simulation blew up (metres)
 DIVERGED_M = 5.0
 
@@ -49,7 +50,7 @@ class EpisodeConfig:
     motion: MotionConfig = field(default_factory=MotionConfig)
     monitor: MonitorConfig = field(default_factory=MonitorConfig)
     max_steps: int = 300  # the paper's cut-off
-    settle_steps: int = 6  # parked steps after the last move, before judging
+    settle_steps: int = 3  # parked steps after the last move, before judging (0.6 s at DEMO_SIM's 5 Hz)
     pad_steps: int = 8  # no-op steps appended to mark termination
     max_recoveries: int = 6
 

@@ -182,8 +182,8 @@ def strategy_for(category: str, strategy: str | None = None) -> tuple[str, tuple
 class MotionConfig:
     """Sizes of the scripted motions. Lengths in metres; lift heights scale with the carry distance."""
 
-    step_m: float = 0.05  # gripper travel per control step: DEMO_SIM's speed cap, 0.5 m/s x 0.1 s
-    fold_step_m: float = 0.025  # ...while a fold comes down from its top (half speed: a fast landing throws the
+    step_m: float = 0.1  # gripper travel per control step: DEMO_SIM's speed cap, 0.5 m/s x 0.2 s
+    fold_step_m: float = 0.05  # ...while a fold comes down from its top (half speed: a fast landing throws the
     # cloth past its place)
     approach_m: float = 0.05  # height above a grasp point from which the gripper descends
     grasp_depth_m: float = 0.004  # tip height above the cloth surface when closing (the jaws reach below)
@@ -199,7 +199,7 @@ class MotionConfig:
     place_m: float = 0.012  # release height above the target's cloth surface
     retreat_m: float = 0.06  # rise after releasing
     hang_clear_m: float = 0.1  # a hanging garment's lowest point above the table
-    hang_wait_steps: int = 3  # steps held still while hanging, for the swing to die down
+    hang_wait_steps: int = 3  # steps held still while hanging (0.6 s at 5 Hz), for the swing to die down
     surface_radius_m: float = 0.02  # the cloth's top surface under a grasp point: highest vertex this close (jaw radius)
     max_above_keypoint_m: float = 0.02  # ...but the tip at most this far above the keypoint (the jaws reach 2.5 cm below)
     stay_ratio: float = 0.05  # a fold's pick carried less than this x the garment's size is left lying (not grasped)
