@@ -30,6 +30,7 @@ class GraspWatch:
     keypoint was at the close, whether it spans cloth: see :meth:`GraspMonitor.check`)."""
 
     pending: dict[str, tuple[str, np.ndarray, np.ndarray, bool]] = field(default_factory=dict)
+    followed: dict[str, bool] = field(default_factory=dict)  # gripper -> whether the keypoint followed, last step closed
 
 
 class GraspMonitor:
@@ -39,10 +40,10 @@ class GraspMonitor:
 
     def arm(self, assignment: dict[str, str], picks: dict[str, np.ndarray], keypoints: Mapping[str, np.ndarray]):
         """Start watching the grasps just closed (gripper -> keypoint, gripper -> grasp point, the keypoints now)."""
-        self.watch.pending = {
+        self.watch = GraspWatch({
             g: (k, np.asarray(picks[g], float), point_of(keypoints, k), self._spans(k, keypoints))
             for g, k in assignment.items()
-        }
+        })  # fmt: skip
 
     def _spans(self, keypoint: str, keypoints: Mapping[str, np.ndarray]) -> bool:
         """Whether a midpoint's keypoints lie apart (a cuff's corners), not stacked on one another."""
@@ -67,6 +68,9 @@ class GraspMonitor:
         the table plane only, once carried ``carry_m`` or when the gripper opens (a short fold), and
         held also when it moved ``span_follow_ratio`` times as far as the gripper: a fold lays a cuff's middle
         past the gripper while its corners lag behind.
+
+        Any other grasp let go before it could be judged (a drag shorter than ``carry_m``, carried low) is judged
+        on its last step closed: once let go, a corner dragged a few centimetres may spring back.
         """
         good, failed = [], []
         for g, (keypoint, pick, start, spans) in list(self.watch.pending.items()):
@@ -74,20 +78,21 @@ class GraspMonitor:
             now = point_of(obs.keypoints, keypoint)
             axes = slice(0, 2) if spans else slice(0, 3)  # the coordinates judged
             travel_xy = float(np.linalg.norm((gripper.position - pick)[:2]))
+            followed = np.linalg.norm((now - gripper.position)[axes]) <= self.config.follow_m
+            if spans:  # ...or drawn along, a share of the way
+                moved_xy = float(np.linalg.norm((now - start)[:2]))
+                followed = followed or moved_xy >= self.config.span_follow_ratio * travel_xy
             carried = travel_xy >= self.config.carry_m
             risen = not spans and gripper.position[2] - pick[2] >= self.config.rise_m
             if gripper.closed and not (carried or risen):
+                self.watch.followed[g] = bool(followed)
                 continue  # too early to judge
             if not gripper.closed and not spans:
-                failed.append(g)  # let go before it could be judged
-            else:
-                followed = np.linalg.norm((now - gripper.position)[axes]) <= self.config.follow_m
-                if spans:  # ...or drawn along, a share of the way
-                    moved_xy = float(np.linalg.norm((now - start)[:2]))
-                    followed = followed or moved_xy >= self.config.span_follow_ratio * travel_xy
-                (good if followed else failed).append(g)
+                followed = self.watch.followed.get(g, False)  # let go before it could be judged
+            (good if followed else failed).append(g)
             del self.watch.pending[g]
+            self.watch.followed.pop(g, None)
         return good, failed
 
     def reset(self) -> None:
-        self.watch.pending = {}
+        self.watch = GraspWatch()

@@ -202,6 +202,17 @@ def test_monitor_judges_a_cuffs_middle_in_the_table_plane(tip, closed, corners, 
     assert armed == (expected is None)
 
 
+@pytest.mark.parametrize("closed_at, expected", [((0.1, -0.04, 0.002), "good"), ((0.1, 0.0, 0.002), "failed")])
+def test_monitor_judges_a_drag_too_short_to_judge_on_its_last_step_closed(closed_at, expected):
+    """A 4 cm drag, carried low: the corner came along (or stayed behind) while closed, then sprang back."""
+    monitor = GraspMonitor()
+    at_close = {"waist_left": (0.1, 0.0, 0.002)}
+    monitor.arm({"left": "waist_left"}, {"left": np.array([0.1, 0.0, 0.006])}, at_close)
+    assert monitor.check(_obs((0.1, -0.04, 0.006), True, {"waist_left": closed_at})) == ([], [])  # too early
+    outcome = monitor.check(_obs((0.1, -0.04, 0.02), False, at_close))
+    assert outcome == {"good": (["left"], []), "failed": ([], ["left"])}[expected] and not monitor.armed
+
+
 def test_monitor_judges_stacked_corners_like_one_corner():
     """Leg corners stacked by a fold (their midpoint is cloth) are judged on the lift, in 3D."""
     names = ("leg_left_outer", "leg_right_outer")
