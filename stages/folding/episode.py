@@ -130,12 +130,12 @@ def run_episode(
             blown_up = True
             break
         if expert.needs_plan:
-            offsets = None
-            if noised and not recovering:
-                active = tuple(sorted(assign_grippers(expert.moves[expert.move_index], obs.keypoints)))
-                offsets = miss_offsets(rng, config.noise, active)
-            if expert.start_move(obs, offsets) is None:
+            move, offsets = expert.advance(obs), None
+            if move is None:
                 break
+            if noised and not recovering:
+                offsets = miss_offsets(rng, config.noise, tuple(sorted(assign_grippers(move, obs.keypoints))))
+            expert.start_move(obs, offsets)
             move_start = len(actions)
         plan = expert.plan
         waypoint = expert.next_waypoint()

@@ -10,7 +10,7 @@ from stages.garments.mesh import GarmentMesh
 from stages.simulation.action import GRIPPERS, make_action
 from stages.simulation.env import Observation
 
-from .plans import MotionConfig, PlannedMove, Waypoint, canonical_layout, needed, plan_move, strategy_for
+from .plans import MotionConfig, Move, PlannedMove, Waypoint, canonical_layout, needed, plan_move, strategy_for
 
 
 @dataclass(frozen=True)
@@ -45,15 +45,19 @@ class FoldingExpert:
     def done(self) -> bool:
         return self.move_index >= len(self.moves)
 
-    def start_move(self, obs: Observation, pick_offsets_m=None) -> PlannedMove | None:
-        """Plan the next needed move (skipping aligning drags that have nothing to do); None when done."""
+    def advance(self, obs: Observation) -> Move | None:
+        """The move to plan next (skipping aligning drags that have nothing to do), or None when done."""
         while not self.done and not needed(self.moves[self.move_index], obs.keypoints, self.layout):
             self.move_index += 1
-        if self.done:
+        return None if self.done else self.moves[self.move_index]
+
+    def start_move(self, obs: Observation, pick_offsets_m=None) -> PlannedMove | None:
+        """Plan the next move (see :meth:`advance`) from the current keypoints; None when done."""
+        move = self.advance(obs)
+        if move is None:
             return None
         grippers = {g: obs.grippers[g].position for g in GRIPPERS}
-        self.plan = plan_move(self.moves[self.move_index], obs.keypoints, grippers, self.layout, self.motion,
-                              pick_offsets_m, obs.vertices)  # fmt: skip
+        self.plan = plan_move(move, obs.keypoints, grippers, self.layout, self.motion, pick_offsets_m, obs.vertices)
         self.cursor = 0
         return self.plan
 

@@ -5,6 +5,7 @@ import pytest
 from scipy.spatial.transform import Rotation
 
 from stages.folding.metric import FoldMetricConfig, aligned_distance
+from stages.folding.expert import FoldingExpert
 from stages.folding.monitor import GraspMonitor
 from stages.folding.plans import (
     PARK_M, STRATEGIES, At, Canonical, FoldOnto, MotionConfig, Move, _reflect, _rigid_2d, _rotate, assign_grippers, canonical_layout, needed,
@@ -211,6 +212,15 @@ def test_monitor_judges_a_drag_too_short_to_judge_on_its_last_step_closed(closed
     assert monitor.check(_obs((0.1, -0.04, 0.006), True, {"waist_left": closed_at})) == ([], [])  # too early
     outcome = monitor.check(_obs((0.1, -0.04, 0.02), False, at_close))
     assert outcome == {"good": (["left"], []), "failed": ([], ["left"])}[expected] and not monitor.armed
+
+
+def test_the_expert_plans_the_move_it_advanced_to(tshirt):
+    """On a flat shirt the aligning moves have nothing to do: the expert advances to the sleeve fold (the move
+    the noised mode draws its missed grasp for) and plans that one."""
+    expert = FoldingExpert(tshirt, flipped=False)
+    obs = _obs((0, 0, 0.35), False, flat_keypoints(tshirt))
+    assert expert.advance(obs).name == expert.advance(obs).name == "fold sleeves in"
+    assert expert.start_move(obs).move.name == "fold sleeves in"
 
 
 def test_monitor_judges_stacked_corners_like_one_corner():
