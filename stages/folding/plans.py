@@ -135,8 +135,14 @@ def _hang_by(name: str, picks: tuple[str, str], watch: tuple[str, ...]) -> Move:
 
 
 #: Trousers whose waist the leg drag pulled away again (twisted, knotted) are lifted by the leg ends until they
-#: hang free and laid down along the layout, waist first.
+#: hang free and laid down along the layout, waist first; a waist or leg ends the lay-down left over 15 cm off
+#: (a leg folded back under, the waist turned) are dragged straight again.
 _HANG_BY_LEGS = _hang_by("hang by the legs", ("leg_left_outer", "leg_right_outer"), ("waist_left", "waist_right"))
+_FLATTEN_TROUSERS = (
+    _HANG_BY_LEGS,
+    _align("waist_left", "waist_right", skip_within_m=0.15),
+    _align("leg_left_outer", "leg_right_outer", skip_within_m=0.15),
+)
 #: T-shirts whose shoulders the waist drag pulled away (the body lay folded over or turned beyond the shoulders),
 #: or whose waist is still off, hang by the shoulders and are laid down body last; a waist the lay-down left
 #: over 15 cm off (only then: otherwise the hang was not needed) is dragged straight again.
@@ -163,7 +169,7 @@ STRATEGIES: Mapping[str, tuple[Move, ...]] = {
     "trousers": (
         _align("waist_left", "waist_right"),
         _align("leg_left_outer", "leg_right_outer"),
-        _HANG_BY_LEGS,
+        *_FLATTEN_TROUSERS,
         Move("fold left leg onto right", ("waist_left", "leg_left_outer"), (At("waist_right"), At("leg_right_outer"))),
         Move("fold legs up", _STACKED_LEG_ENDS, (_LEGS_UP, _LEGS_UP)),
     ),
