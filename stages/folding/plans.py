@@ -135,14 +135,14 @@ def _hang_by(name: str, picks: tuple[str, str], watch: tuple[str, ...]) -> Move:
 
 
 #: Trousers whose waist the leg drag pulled away again (twisted, knotted) are lifted by the leg ends until they
-#: hang free and laid down along the layout, waist first; a waist or leg ends the lay-down left over 15 cm off
-#: (a leg folded back under, the waist turned) are dragged straight again.
+#: hang free and laid down along the layout, waist first...
 _HANG_BY_LEGS = _hang_by("hang by the legs", ("leg_left_outer", "leg_right_outer"), ("waist_left", "waist_right"))
-_FLATTEN_TROUSERS = (
-    _HANG_BY_LEGS,
-    _align("waist_left", "waist_right", skip_within_m=0.15),
-    _align("leg_left_outer", "leg_right_outer", skip_within_m=0.15),
-)
+#: ...and, like t-shirts, trousers lying turned more than 120 degrees are hung first: the waist drag swung them
+#: round and twisted them (every failing start of 20 lay turned over 150 degrees)
+_HANG_TURNED_TROUSERS = replace(
+    _HANG_BY_LEGS, name="hang by the legs (turned)", skip_within_m=None, min_turn_deg=120.0,
+    watch=("waist_left", "waist_right", "leg_left_outer", "leg_right_outer"),
+)  # fmt: skip
 #: T-shirts whose shoulders the waist drag pulled away (the body lay folded over or turned beyond the shoulders),
 #: or whose waist is still off, hang by the shoulders and are laid down body last; a waist the lay-down left
 #: over 15 cm off (only then: otherwise the hang was not needed) is dragged straight again.
@@ -167,9 +167,10 @@ STRATEGIES: Mapping[str, tuple[Move, ...]] = {
     "hoodie": (*_ALIGN_TOP, _sleeves(0.08), _BOTTOM_UP),
     "vest": (*_ALIGN_TOP, _BOTTOM_UP),
     "trousers": (
+        _HANG_TURNED_TROUSERS,
         _align("waist_left", "waist_right"),
         _align("leg_left_outer", "leg_right_outer"),
-        *_FLATTEN_TROUSERS,
+        _HANG_BY_LEGS,
         Move("fold left leg onto right", ("waist_left", "leg_left_outer"), (At("waist_right"), At("leg_right_outer"))),
         Move("fold legs up", _STACKED_LEG_ENDS, (_LEGS_UP, _LEGS_UP)),
     ),

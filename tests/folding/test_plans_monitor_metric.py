@@ -26,6 +26,11 @@ def tshirt():
     return synthesize_mesh(load_template(DEFAULT_TEMPLATES_DIR / "tshirt_short.yaml"), 1, MeshConfig(edge_length_m=0.05))
 
 
+@pytest.fixture(scope="module")
+def trousers():
+    return synthesize_mesh(load_template(DEFAULT_TEMPLATES_DIR / "trousers.yaml"), 1, MeshConfig(edge_length_m=0.05))
+
+
 def flat_keypoints(garment, flipped=False):
     return {k: np.array([*xy, 0.002]) for k, xy in canonical_layout(garment, flipped).items()}
 
@@ -129,10 +134,9 @@ def test_aligning_drag_ends_on_the_flat_layout(tshirt):
     assert max(w.positions["left"][2] for w in carry) <= max(plan.pick_m["left"][2], 0.01) + MOTION.drag_lift_m + 1e-9
 
 
-def test_hanging_lift_clears_the_table_and_lays_down_on_the_layout():
-    trousers = synthesize_mesh(load_template(DEFAULT_TEMPLATES_DIR / "trousers.yaml"), 1, MeshConfig(edge_length_m=0.05))
+def test_hanging_lift_clears_the_table_and_lays_down_on_the_layout(trousers):
     layout = canonical_layout(trousers, False)
-    hang = next(m for m in STRATEGIES["trousers"] if m.hang)
+    hang = next(m for m in STRATEGIES["trousers"] if m.name == "hang by the legs")
     flat = {k: np.array([*v, 0.002]) for k, v in layout.items()}
     assert not needed(hang, flat, layout)  # a no-op from the flat start
     twisted = dict(flat, waist_left=flat["waist_left"] + (0.3, -0.2, 0))
@@ -257,11 +261,14 @@ def test_picks_go_to_grippers_by_side(tshirt):
     assert assign_grippers(one, swapped) == {"left": "waist_right"}
 
 
-def test_a_tshirt_turned_beyond_120_degrees_is_hung_first(tshirt):
-    layout = canonical_layout(tshirt, False)
-    flat = flat_keypoints(tshirt)
-    first = STRATEGIES["tshirt"][0]
-    assert first.hang and first.picks == ("shoulder_left", "shoulder_right")
+@pytest.mark.parametrize("category, picks", [("tshirt", ("shoulder_left", "shoulder_right")),
+                                             ("trousers", ("leg_left_outer", "leg_right_outer"))])  # fmt: skip
+def test_a_garment_turned_beyond_120_degrees_is_hung_first(request, category, picks):
+    garment = request.getfixturevalue(category)
+    layout = canonical_layout(garment, False)
+    flat = flat_keypoints(garment)
+    first = STRATEGIES[category][0]
+    assert first.hang and first.picks == picks
     for turn_deg, expected in ((0, False), (90, False), (-110, False), (150, True), (-170, True)):
         c, s = np.cos(np.radians(turn_deg)), np.sin(np.radians(turn_deg))
         turned = {k: np.array([c * v[0] - s * v[1] + 0.1, s * v[0] + c * v[1] - 0.05, v[2]]) for k, v in flat.items()}
