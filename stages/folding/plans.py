@@ -78,11 +78,41 @@ class Move:
     hang: bool = False  # lift the picked pair until the garment hangs free, then lay it down along the layout
     min_turn_deg: float | None = None  # skipped unless the garment lies turned more than this from its layout
     top_layers: bool = False  # grasp only the top two layers of the stack under the pick (a sleeve lying on the body)
+    #: per pick, a line (keypoints a, b): a pick lying on the garment's side of it is left where it lies
+    leave_inside: tuple[tuple[str, str], ...] = ()
+
+
+def _inside(point: np.ndarray, a: np.ndarray, b: np.ndarray, inside: np.ndarray) -> bool:
+    """Whether ``point`` lies on the side of the line through ``a`` and ``b`` where ``inside`` lies (table plane)."""
+    axis = (b - a)[:2] / max(np.linalg.norm((b - a)[:2]), 1e-9)
+
+    def across(q):
+        rel = (q - a)[:2]
+        return rel - (rel @ axis) * axis
+
+    return bool(np.dot(across(point), across(inside)) > 0)
+
+
+def carried(move: Move, keypoints: Mapping[str, np.ndarray]) -> Move:
+    """``move`` without the picks its ``leave_inside`` lines leave lying (a cuff already on the body)."""
+    if not move.leave_inside:
+        return move
+    centre = np.mean([np.asarray(v, float) for v in keypoints.values()], axis=0)
+    keep = [
+        i for i, (a, b) in enumerate(move.leave_inside)
+        if not _inside(point_of(keypoints, move.picks[i]), point_of(keypoints, a), point_of(keypoints, b), centre)
+    ]  # fmt: skip
+    return replace(move, picks=tuple(move.picks[i] for i in keep), targets=tuple(move.targets[i] for i in keep),
+                   leave_inside=())  # fmt: skip
 
 
 def needed(move: Move, keypoints: Mapping[str, np.ndarray], layout: Mapping[str, np.ndarray]) -> bool:
     """False for an aligning move whose keypoints (the picks, or the watched ones) already lie within
-    ``skip_within_m`` of their places in the flat layout, or lie turned no more than ``min_turn_deg`` from them."""
+    ``skip_within_m`` of their places in the flat layout, or lie turned no more than ``min_turn_deg`` from them,
+    or whose picks its ``leave_inside`` lines all leave lying."""
+    move = carried(move, keypoints)
+    if not move.picks:
+        return False
     names = move.watch or move.picks
     if move.min_turn_deg is not None:
         here = np.array([point_of(keypoints, k)[:2] for k in names])
@@ -123,7 +153,8 @@ _CUFFS = ("sleeve_left_top|sleeve_left_bottom", "sleeve_right_top|sleeve_right_b
 #: The jaws close on the top layers only: a sleeve the hang laid down on the body is pulled out alone, where a
 #: full-depth grasp took the body under it along and crumpled the shirt.
 _ALIGN_SLEEVES = Move(
-    "align sleeves", _CUFFS, (Canonical(), Canonical()), drag=True, skip_within_m=0.15, top_layers=True
+    "align sleeves", _CUFFS, (Canonical(), Canonical()), drag=True, skip_within_m=0.15, top_layers=True,
+    leave_inside=(("armpit_left", "waist_left"), ("armpit_right", "waist_right")),
 )
 
 
@@ -330,6 +361,7 @@ def plan_move(
     just above the cloth's top surface at the grasp point, so the jaws take every layer of a folded stack (the
     keypoint may lie in the bottom layer), or higher for a move on the ``top_layers`` (the jaws take the piece on
     top alone); without, just above the keypoint."""
+    move = carried(move, keypoints)
     assignment = assign_grippers(move, keypoints)
     target_of = dict(zip(move.picks, move.targets))
     centre = np.mean([np.asarray(v, float) for v in keypoints.values()], axis=0)

@@ -337,6 +337,25 @@ def test_grasps_close_above_the_cloths_top_surface_within_the_jaws_reach(tshirt)
     assert plan.pick_m["left"][2] == pytest.approx(flat["waist_left"][2] + MOTION.max_above_keypoint_m)
 
 
+def test_the_sleeve_drag_leaves_a_cuff_lying_on_the_body(tshirt):
+    """A cuff laid on the body (inside its side line) is where the sleeve fold leaves it; dragging it out pulled the
+    body along. A cuff thrown out beyond its place is still dragged back."""
+    layout = canonical_layout(tshirt, False)
+    flat = flat_keypoints(tshirt)
+    grippers = {"left": np.array([0.0, 0.0, 0.35]), "right": np.array([0.0, 0.0, 0.35])}
+    align = next(m for m in STRATEGIES["tshirt"] if m.name == "align sleeves")
+    body = (flat["armpit_left"] + flat["waist_right"]) / 2  # a point on the body
+    on_body = dict(flat, sleeve_left_top=body + (0.02, 0, 0), sleeve_left_bottom=body - (0.02, 0, 0))
+    thrown = dict(on_body, sleeve_right_top=flat["sleeve_right_top"] + (0.3, 0, 0),
+                  sleeve_right_bottom=flat["sleeve_right_bottom"] + (0.3, 0, 0))  # fmt: skip
+    assert not needed(align, on_body, layout)  # the right cuff in place, the left one on the body
+    plan = plan_move(align, thrown, grippers, layout, MOTION)
+    assert set(plan.assignment.values()) == {"sleeve_right_top|sleeve_right_bottom"}
+    both_out = dict(thrown, sleeve_left_top=flat["sleeve_left_top"] - (0.3, 0, 0),
+                    sleeve_left_bottom=flat["sleeve_left_bottom"] - (0.3, 0, 0))  # fmt: skip
+    assert len(plan_move(align, both_out, grippers, layout, MOTION).assignment) == 2
+
+
 def test_a_top_layers_grasp_takes_the_sleeve_lying_on_the_body_without_the_body(tshirt):
     """Four layers 5 mm apart (the simulator's cloth thickness) under each cuff: a sleeve laid on the body. The
     sleeve drag's jaws hold the top two only; the sleeve fold's full-depth grasp holds all four."""
