@@ -77,7 +77,6 @@ class Move:
     watch: tuple[str, ...] = ()  # the keypoints ``skip_within_m`` checks instead of the picks
     hang: bool = False  # lift the picked pair until the garment hangs free, then lay it down along the layout
     min_turn_deg: float | None = None  # skipped unless the garment lies turned more than this from its layout
-    top_layers: bool = False  # grasp only the top two layers of the stack under the pick (a sleeve lying on the body)
     #: per pick, a line (keypoints a, b): a pick lying on the garment's side of it is left where it lies
     leave_inside: tuple[tuple[str, str], ...] = ()
 
@@ -150,10 +149,10 @@ def _sleeves(max_past_m: float) -> Move:
 _ALIGN_TOP = (_align("shoulder_left", "shoulder_right"), _align("waist_left", "waist_right"))
 #: Cuffs far from their places after the body is aligned (a sleeve crumpled or thrown across) are dragged out.
 _CUFFS = ("sleeve_left_top|sleeve_left_bottom", "sleeve_right_top|sleeve_right_bottom")
-#: The jaws close on the top layers only: a sleeve the hang laid down on the body is pulled out alone, where a
-#: full-depth grasp took the body under it along and crumpled the shirt.
+#: A cuff lying on the body (inside its side line: a sleeve the hang laid down along the body) is left where the
+#: sleeve fold would leave it: dragging it out pulled the body under it along and crumpled the shirt.
 _ALIGN_SLEEVES = Move(
-    "align sleeves", _CUFFS, (Canonical(), Canonical()), drag=True, skip_within_m=0.15, top_layers=True,
+    "align sleeves", _CUFFS, (Canonical(), Canonical()), drag=True, skip_within_m=0.15,
     leave_inside=(("armpit_left", "waist_left"), ("armpit_right", "waist_right")),
 )
 
@@ -225,8 +224,6 @@ class MotionConfig:
     # cloth past its place)
     approach_m: float = 0.05  # height above a grasp point from which the gripper descends
     grasp_depth_m: float = 0.004  # tip height above the cloth surface when closing (the jaws reach below)
-    top_layers_tip_m: float = 0.017  # ...for a move on the top layers only: the jaws (reaching 2.5 cm below the tip)
-    # go 8 mm into the stack, the two layers of a sleeve (5 mm apart) but not the body's below
     inset_m: float = 0.02  # grasp this far inside the garment from a border keypoint, so the jaws close on cloth
     lift_ratio: float = 0.28  # a fold's top height per metre of carry distance
     min_lift_m: float = 0.03
@@ -359,8 +356,7 @@ def plan_move(
     (smaller x: left); an idle gripper parks. ``pick_offsets_m`` (gripper -> xyz) shifts grasp points: how the
     noised mode makes grasps miss. With the cloth's ``vertices_m`` (what a depth camera sees), a grasp closes
     just above the cloth's top surface at the grasp point, so the jaws take every layer of a folded stack (the
-    keypoint may lie in the bottom layer), or higher for a move on the ``top_layers`` (the jaws take the piece on
-    top alone); without, just above the keypoint."""
+    keypoint may lie in the bottom layer); without, just above the keypoint."""
     move = carried(move, keypoints)
     assignment = assign_grippers(move, keypoints)
     target_of = dict(zip(move.picks, move.targets))
@@ -390,12 +386,8 @@ def plan_move(
         offset = np.zeros(3) if pick_offsets_m is None else np.asarray(pick_offsets_m.get(g, np.zeros(3)))
         pick[g] = p + inset + offset * (1, 1, 0) + (0, 0, motion.grasp_depth_m)
         if vertices_m is not None:
-            surface = _surface(vertices_m, pick[g], motion.surface_radius_m, p[2])
-            if move.top_layers:
-                pick[g][2] = surface + motion.top_layers_tip_m
-            else:
-                top = surface + motion.grasp_depth_m
-                pick[g][2] = float(np.clip(top, pick[g][2], p[2] + motion.max_above_keypoint_m))
+            top = _surface(vertices_m, pick[g], motion.surface_radius_m, p[2]) + motion.grasp_depth_m
+            pick[g][2] = float(np.clip(top, pick[g][2], p[2] + motion.max_above_keypoint_m))
         place[g] = landed * (1, 1, 0) + (0, 0, max(q[2], 0.0) + motion.place_m)
         pick[g][2] = max(pick[g][2], motion.grasp_depth_m)
     if not (move.drag or move.hang) and len(assignment) > 1:

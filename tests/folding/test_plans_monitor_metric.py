@@ -9,14 +9,13 @@ from stages.folding.expert import FoldingExpert
 from stages.folding.monitor import GraspMonitor
 from stages.folding.plans import (
     PARK_M, STRATEGIES, At, Canonical, FoldOnto, MotionConfig, Move, _reflect, _rigid_2d, _rotate, assign_grippers, canonical_layout, needed,
-    plan_move, point_of, strategy_for,
+    plan_move, strategy_for,
 )  # fmt: skip
 from stages.garments import DEFAULT_TEMPLATES_DIR
 from stages.garments.keypoints import DETECTOR_CHANNELS, Category
 from stages.garments.mesh import MeshConfig, synthesize_mesh
 from stages.garments.template import load_template
 from stages.simulation.env import GripperView, Observation
-from stages.simulation.grippers import GripperConfig, vertices_in_jaws
 
 MOTION = MotionConfig()
 
@@ -354,21 +353,3 @@ def test_the_sleeve_drag_leaves_a_cuff_lying_on_the_body(tshirt):
     both_out = dict(thrown, sleeve_left_top=flat["sleeve_left_top"] - (0.3, 0, 0),
                     sleeve_left_bottom=flat["sleeve_left_bottom"] - (0.3, 0, 0))  # fmt: skip
     assert len(plan_move(align, both_out, grippers, layout, MOTION).assignment) == 2
-
-
-def test_a_top_layers_grasp_takes_the_sleeve_lying_on_the_body_without_the_body(tshirt):
-    """Four layers 5 mm apart (the simulator's cloth thickness) under each cuff: a sleeve laid on the body. The
-    sleeve drag's jaws hold the top two only; the sleeve fold's full-depth grasp holds all four."""
-    layout = canonical_layout(tshirt, False)
-    keypoints = flat_keypoints(tshirt)
-    grippers = {"left": np.array([0.0, 0.0, 0.35]), "right": np.array([0.0, 0.0, 0.35])}
-    align, fold = (next(m for m in STRATEGIES["tshirt"] if m.name == name) for name in ("align sleeves", "fold sleeves in"))
-    assert align.top_layers and not fold.top_layers
-    cuffs = [point_of(keypoints, k) for k in align.picks]
-    offsets = np.array([(dx, dy) for dx in np.linspace(-0.03, 0.03, 7) for dy in np.linspace(-0.03, 0.03, 7)])
-    stack = np.array([(*(c[:2] + o), z) for c in cuffs for o in offsets for z in (0.0025, 0.0075, 0.0125, 0.0175)])
-    for move, layers_held in ((align, {0.0125, 0.0175}), (fold, {0.0025, 0.0075, 0.0125, 0.0175})):
-        plan = plan_move(move, keypoints, grippers, layout, MOTION, vertices_m=stack)
-        for tip in plan.pick_m.values():
-            held = stack[vertices_in_jaws(stack, tip, GripperConfig())]
-            assert set(np.round(held[:, 2], 4)) == layers_held, move.name
