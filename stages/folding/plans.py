@@ -300,12 +300,12 @@ def _reflect(
 ) -> np.ndarray:
     """``point`` mirrored across the line through ``a`` and ``b``; a point already on the side of ``inside``
     (the garment's middle: folded before, or crumpled inwards) stays where it is."""
+    if inside is not None and _inside(point, a, b, inside):
+        return point.copy()
     axis = (b - a)[:2] / max(np.linalg.norm((b - a)[:2]), 1e-9)
     rel = point[:2] - a[:2]
     along = rel @ axis * axis
     across = rel - along
-    if inside is not None and np.dot(across, (inside - a)[:2] - ((inside - a)[:2] @ axis) * axis) > 0:
-        return point.copy()
     past = np.linalg.norm(across)
     if max_past_m is not None and past > max_past_m:
         across = across * (max_past_m / past)
