@@ -191,10 +191,11 @@ _LEGS_UP = FoldOnto("leg_left_outer|leg_left_inner|leg_right_outer|leg_right_inn
 #: legs where the top one lies a little off
 _STACKED_LEG_ENDS = ("leg_left_outer|leg_right_outer", "leg_left_inner|leg_right_inner")
 
+_FLAT_SHIRT = (_HANG_TURNED, *_ALIGN_TOP, *_FLATTEN_TOP, _ALIGN_SLEEVES, _sleeves(0.08))
 STRATEGIES: Mapping[str, tuple[Move, ...]] = {
-    "tshirt": (_HANG_TURNED, *_ALIGN_TOP, *_FLATTEN_TOP, _ALIGN_SLEEVES, _sleeves(0.08), _BOTTOM_UP),
-    "tshirt_lr": (_HANG_TURNED, *_ALIGN_TOP, *_FLATTEN_TOP, _ALIGN_SLEEVES, _sleeves(0.08), _LEFT_TO_RIGHT),
-    "hoodie": (*_ALIGN_TOP, _sleeves(0.08), _BOTTOM_UP),
+    "tshirt": (*_FLAT_SHIRT, _BOTTOM_UP),
+    "tshirt_lr": (*_FLAT_SHIRT, _LEFT_TO_RIGHT),
+    "hoodie": (*_FLAT_SHIRT, _BOTTOM_UP),  # a t-shirt's fold (with only the drags: 6 of 12 starts; with it 12 of 12)
     "vest": (*_ALIGN_TOP, _BOTTOM_UP),
     "trousers": (
         _HANG_TURNED_TROUSERS,
