@@ -144,7 +144,7 @@ def _sleeves(max_past_m: float) -> Move:
 
 #: Strategies by name: the paper's t-shirt (sleeves in, bottom up) and T-Shirt-2 (bottom folded left to right),
 #: plus one per other category. Each starts by dragging the top, then the bottom corners to their places in the
-#: flat layout (rotating and straightening the garment; t-shirts and trousers turned over 120 degrees are hung
+#: flat layout (rotating and straightening the garment; shirts and trousers turned over 120 degrees are hung
 #: first). Long sleeves may land at most 8 cm past the side line.
 _ALIGN_TOP = (_align("shoulder_left", "shoulder_right"), _align("waist_left", "waist_right"))
 #: Cuffs far from their places after the body is aligned (a sleeve crumpled or thrown across) are dragged out.
