@@ -30,8 +30,9 @@ STAGE_NAMES = {CORRECT: "correct", BAD: "bad_before_failed_close", UNNOTICED: "u
                RECOVERY: "expert_recovery", RESUMED: "resumed"}  # fmt: skip
 STATE_DIM = 8  # [l_xyz, l_closed, r_xyz, r_closed], the action's layout
 #: The simulator settings demonstrations run with: 5 Hz control (80 substeps of 2.5 ms), so a fold takes about as
-#: many actions as the paper's (~120: 104-140 on average by template; at 10 Hz 172-236, and trousers ran into the
-#: 300-step cut-off), with collision searches as frequent per simulated second as by default.
+#: many actions as the paper's (~120: 61-126 on average by template; at 10 Hz t-shirts and trousers took 172-236,
+#: and trousers ran into the 300-step cut-off), with collision searches as frequent per simulated second as by
+#: default.
 DEMO_SIM = SimConfig(control_dt_s=0.2, substeps=80, collision_detections=16)
 #: A vertex further than this from the table centre (or not finite) means the simulation blew up (metres)
 DIVERGED_M = 5.0
