@@ -31,11 +31,12 @@ class SimConfig(BaseModel):
     backend: Backend = "cpu"
     control_dt_s: float = Field(0.05, gt=0, le=0.5, description="simulated time per env step (one action)")
     substeps: int = Field(20, ge=1, le=200, description="solver substeps per env step")
-    # 6 per 0.05 s: half folds of every template end with 0-0.6 % of faces crossed (4: 0.1-12 %, at 20 % less cost)
+    # 4 per 0.05 s: half folds of the five templates (garments 0-3 each) end with 0-1.7 % of faces crossed, mean
+    # 0.46 %; 6 with the travel estimated from the last step's motion (lagging the velocity) gave 0-2.5 %, mean 0.52 %
     collision_detections: int = Field(
-        6, ge=1, le=200,
+        4, ge=1, le=200,
         description="how often self-collision candidates are searched at most: every substeps // n substeps "
-        "(n = 6 at 20 substeps: every 3rd substep, 7 searches per env step; more: fewer leaks)",
+        "(n = 4 at 20 substeps: every 5th substep; more: fewer leaks)",
     )
     self_collision: bool = True
     gravity_m_s2: float = Field(9.81, ge=0)

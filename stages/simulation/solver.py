@@ -35,6 +35,8 @@ _GRID_CELLS = 1 << 16  # most cells of the collision grid (coarser cells when a 
 # extra lookups, so that a row holds fewer vertices that are not near the face (about 5 % faster than cubes)
 _GRID_CELL_SHAPE = (0.5, 1.0, 1.0)
 _EPS = 1e-9
+# a still vertex's candidates whose nearest face points are closer than this (in thicknesses) push it alike
+_SAME_POINT = 0.1
 _MAX_FACE_CELLS = 8  # how far a face's search reaches per axis, in search cells (near its rest size: 4 at most)
 
 vec3 = ti.types.vector(3, ti.f32)
@@ -88,6 +90,7 @@ class ClothSolver:
         self.pair = ti.Vector.field(2, ti.i32, C)
         self.rest_length = ti.field(ti.f32, C)
         self.compliance = ti.field(ti.f32, C)
+        self.inv_denominator = ti.field(ti.f32, C)  # 1 / (w_i + w_j + compliance / dt^2), per control step
         self.colour_start = ti.field(ti.i32, MAX_COLOURS + 1)
         self.face = ti.Vector.field(3, ti.i32, F)
         self.cell_count = ti.field(ti.i32, 2 * _GRID_CELLS)  # the grid's cells: active vertices', then still ones'
@@ -114,12 +117,15 @@ class ClothSolver:
         self.candidate = ti.field(ti.i32, (V, K))
         self.candidate_distance = ti.field(ti.f32, (V, K))
         self.candidate_side = ti.field(ti.f32, (V, K))
+        self.candidate_point = ti.Vector.field(3, ti.f32, (V, K))  # the face point nearest the vertex, at search
         self.n_candidates = ti.field(ti.i32, V)
         self.previous = ti.field(ti.i32, (V, K))  # last search's candidates, whose recorded sides persist
         self.previous_side = ti.field(ti.f32, (V, K))
         self.n_previous = ti.field(ti.i32, V)
         self.ring_start = ti.field(ti.i32, V + 1)
         self.ring_id = ti.field(ti.i32, V * _MAX_RING)
+        # substeps since the last collision search: the searches keep their spacing across control steps
+        self.since_search = ti.field(ti.i32, ())
         self.n_vertices = 0
         self.n_faces = 0
 
@@ -139,6 +145,8 @@ class ClothSolver:
         self.x.from_numpy(_pad(positions, self.max_vertices))
         self.x_prev.from_numpy(_pad(positions, self.max_vertices))
         self.v.fill(0.0)
+        self.dx.fill(0.0)
+        self.contacts.fill(0.0)
         self.pair.from_numpy(_pad(topology.constraint_pairs, self.max_constraints, np.int32))
         self.rest_length.from_numpy(_pad(topology.constraint_rest_m, self.max_constraints))
         compliance = np.where(topology.constraint_is_bend, bend_compliance, stretch_compliance)
@@ -155,6 +163,7 @@ class ClothSolver:
         self.n_previous.fill(0)
         self.assume_motion(0.0)
         self.x_ref.fill(np.inf)  # every vertex is active at the first search
+        self.search_next_substep()
 
     def positions(self) -> np.ndarray:
         return self._read_vectors(self.x)
@@ -184,6 +193,11 @@ class ClothSolver:
         self.grasped_by.from_numpy(_pad(grasped_by, self.max_vertices, np.int32, fill=-1))
         self.grasp_offset.from_numpy(_pad(offsets, self.max_vertices))
         self._refresh_inverse_mass(self.n_vertices)
+        self.search_next_substep()  # held vertices now move with their gripper
+
+    def search_next_substep(self) -> None:
+        """Search collision candidates before the next substep, whenever the last search was."""
+        self.since_search[None] = 1 << 30
 
     @ti.kernel
     def _refresh_inverse_mass(self, n: ti.i32):
@@ -215,13 +229,16 @@ class ClothSolver:
                      damping_factor: ti.f32, gravity: ti.f32, left0: vec3, right0: vec3, left1: vec3, right1: vec3,
                      thickness: ti.f32, self_collision: ti.template(), mu_static: ti.f32, mu_dynamic: ti.f32,
                      mu_cloth: ti.f32, cell: ti.f32, still: ti.f32, max_reach: ti.f32) -> ti.f32:  # fmt: skip
-        self._begin_step(n, left1 - left0, right1 - right0)
+        self._begin_step(n, left1 - left0, right1 - right0, dt)
         ti.loop_config(serialize=True)
         for s in range(substeps):
             if ti.static(self_collision):
-                if s % every == 0:
-                    if self._mark_active(n, every / substeps, still, 0.5 * max_reach, 0.25 * max_reach) > 0:
+                if self.since_search[None] >= every:
+                    self.since_search[None] = 0
+                    if self._mark_active(n, every / substeps, every * dt, still, 0.5 * max_reach,
+                                         0.25 * max_reach) > 0:  # fmt: skip
                         self._find_candidates(n, n_faces, cell, thickness, max_reach)
+                self.since_search[None] += 1
             u = (s + 1) / substeps
             self._substep(n, dt, damping_factor, gravity, left0 + u * (left1 - left0), right0 + u * (right1 - right0),
                           thickness, self_collision, mu_static, mu_dynamic, mu_cloth)  # fmt: skip
@@ -232,25 +249,31 @@ class ClothSolver:
                        thickness, self_collision, mu_static, mu_dynamic, mu_cloth, cell, still,
                        max_reach) -> float:  # fmt: skip
         """The same as :meth:`_step_serial`, one kernel per phase so that each phase's loops run in parallel."""
-        self._begin_step_kernel(n, left1 - left0, right1 - right0)
+        self._begin_step_kernel(n, left1 - left0, right1 - right0, dt)
+        since = self.since_search[None]
         for s in range(substeps):
-            if self_collision and s % every == 0:
-                if self._mark_active_kernel(n, every / substeps, still, 0.5 * max_reach, 0.25 * max_reach) > 0:
-                    self._find_candidates_kernel(n, n_faces, cell, thickness, max_reach)
+            if self_collision:
+                if since >= every:
+                    since = 0
+                    if self._mark_active_kernel(n, every / substeps, every * dt, still, 0.5 * max_reach,
+                                                0.25 * max_reach) > 0:  # fmt: skip
+                        self._find_candidates_kernel(n, n_faces, cell, thickness, max_reach)
+                since += 1
             u = (s + 1) / substeps
             self._substep_kernel(n, dt, damping_factor, gravity, left0 + u * (left1 - left0),
                                  right0 + u * (right1 - right0), thickness, self_collision, mu_static, mu_dynamic,
                                  mu_cloth)  # fmt: skip
+        self.since_search[None] = since
         return self._end_step_kernel(n)
 
     @ti.kernel
-    def _begin_step_kernel(self, n: ti.i32, left_travel: vec3, right_travel: vec3):
-        self._begin_step(n, left_travel, right_travel)
+    def _begin_step_kernel(self, n: ti.i32, left_travel: vec3, right_travel: vec3, dt: ti.f32):
+        self._begin_step(n, left_travel, right_travel, dt)
 
     @ti.kernel
-    def _mark_active_kernel(self, n: ti.i32, fraction: ti.f32, still: ti.f32, max_travel: ti.f32,
+    def _mark_active_kernel(self, n: ti.i32, fraction: ti.f32, interval: ti.f32, still: ti.f32, max_travel: ti.f32,
                             max_grow: ti.f32) -> ti.i32:  # fmt: skip
-        active = self._mark_active(n, fraction, still, max_travel, max_grow)
+        active = self._mark_active(n, fraction, interval, still, max_travel, max_grow)
         return active
 
     @ti.kernel
@@ -284,26 +307,21 @@ class ClothSolver:
                 self.v[i] = self.v[i] * damping_factor + ti.Vector([0.0, 0.0, -gravity]) * dt
                 self.x[i] += self.v[i] * dt
 
-        inv_dt2 = 1.0 / (dt * dt)
         for colour in ti.static(range(MAX_COLOURS)):  # distance constraints, Gauss-Seidel by colour
             ti.loop_config(serialize=_SERIAL)
             for k in range(self.colour_start[colour], self.colour_start[colour + 1]):
                 i, j = self.pair[k][0], self.pair[k][1]
-                wsum = self.w[i] + self.w[j]
                 d = self.x[i] - self.x[j]
-                length = d.norm()
-                if wsum > 0.0 and length > _EPS:
-                    lam = -(length - self.rest_length[k]) / (wsum + self.compliance[k] * inv_dt2)
-                    step = d * (lam / length)
+                length2 = d.dot(d)
+                if length2 > _EPS * _EPS:
+                    inv_length = 1.0 / ti.sqrt(length2)
+                    # XPBD: lambda = -C / (w_i + w_j + alpha / dt^2), C = |d| - rest; the step along d / |d|
+                    step = d * (-(length2 * inv_length - self.rest_length[k]) * inv_length * self.inv_denominator[k])
                     self.x[i] += self.w[i] * step
                     self.x[j] -= self.w[j] * step
 
         # a compile-time branch: loops inside a run-time `if` would not be outermost, so never parallel
         if ti.static(self_collision):
-            ti.loop_config(serialize=_SERIAL)
-            for i in range(n):
-                self.dx[i] = ti.Vector([0.0, 0.0, 0.0])
-                self.contacts[i] = 0.0
             ti.loop_config(serialize=_SERIAL)  # corrections also go to the face's vertices (atomic when parallel)
             for i in range(n):  # vertex-triangle: restore `thickness` on the side recorded at detection
                 for k in range(self.n_candidates[i]):
@@ -344,13 +362,13 @@ class ClothSolver:
                                 for m in ti.static(range(3)):
                                     self.dx[f[m]] -= bary[m] * self.w[f[m]] * push
                                     self.contacts[f[m]] += bary[m]
-            ti.loop_config(serialize=_SERIAL)
-            for i in range(n):  # average overlapping contacts (Jacobi) so that they do not overshoot
-                self.x[i] += self.dx[i] / ti.max(1.0, self.contacts[i])
 
         half = 0.5 * thickness
         ti.loop_config(serialize=_SERIAL)
-        for i in range(n):  # table at z = 0, position-based friction, then velocities
+        for i in range(n):  # the contacts' corrections, table at z = 0 with friction, then velocities
+            if ti.static(self_collision):  # overlapping contacts averaged (Jacobi) so that they do not overshoot
+                self.x[i] += self.dx[i] / ti.max(1.0, self.contacts[i])
+                self.dx[i], self.contacts[i] = ti.Vector([0.0, 0.0, 0.0]), 0.0  # ready for the next substep
             if self.grasped_by[i] < 0:
                 depth = half - self.x[i][2]
                 if depth > 0.0:
@@ -371,8 +389,9 @@ class ClothSolver:
         self.uncertain.fill(travel_m)
 
     @ti.func
-    def _begin_step(self, n, left_travel, right_travel):
-        """Record where the step starts; a held vertex will move as its gripper does this step."""
+    def _begin_step(self, n, left_travel, right_travel, dt):
+        """Record where the step starts; a held vertex will move as its gripper does this step. The constraints'
+        XPBD denominators are fixed for the step (the inverse masses change only between steps)."""
         ti.loop_config(serialize=_SERIAL)
         for i in range(n):
             self.x_step[i] = self.x[i]
@@ -380,6 +399,14 @@ class ClothSolver:
             if g >= 0:
                 self.motion[i] = left_travel if g == 0 else right_travel
                 self.uncertain[i] = 0.5 * self.motion[i].norm()
+        inv_dt2 = 1.0 / (dt * dt)
+        ti.loop_config(serialize=_SERIAL)
+        for k in range(self.colour_start[MAX_COLOURS]):
+            i, j = self.pair[k][0], self.pair[k][1]
+            wsum = self.w[i] + self.w[j]
+            self.inv_denominator[k] = 0.0
+            if wsum > 0.0:
+                self.inv_denominator[k] = 1.0 / (wsum + self.compliance[k] * inv_dt2)
 
     @ti.func
     def _end_step(self, n):
@@ -395,11 +422,15 @@ class ClothSolver:
         return largest
 
     @ti.func
-    def _mark_active(self, n, fraction, still, max_travel, max_grow):
+    def _mark_active(self, n, fraction, interval, still, max_travel, max_grow):
+        """Each vertex's expected travel until the next search, ``interval`` seconds (``fraction`` of the step)
+        away: a held vertex's is its gripper's, a free vertex's its velocity's (the last step's mean motion lags
+        it: with that, free vertices left the boxes searched around them 17 times as often in a half fold). Marks
+        the vertices that may have moved since they were last active; returns how many."""
         active = 0
         ti.loop_config(serialize=_SERIAL)
         for i in range(n):
-            travel = fraction * self.motion[i]
+            travel = fraction * self.motion[i] if self.grasped_by[i] >= 0 else interval * self.v[i]
             length = travel.norm()
             if length > max_travel:
                 travel *= max_travel / length
@@ -521,11 +552,14 @@ class ClothSolver:
                                         if (code & need) == need and ((code & 1) != 0 or (code >> 3) == lo[0]):
                                             if (self.hashed_hi[e] >= lo_x).all() and (self.hashed_lo[e] <= hi_x).all():
                                                 i = self.hashed[e]
-                                                p, w, g = self.x[i], self.travel[i], self.grow[i]
-                                                reach = ti.min(ti.max(thickness + g + face_grow, 1.5 * thickness),
-                                                               max_reach)  # fmt: skip
-                                                self._test_pair(i, f, p - a, p + w - a - face_travel, reach,
-                                                                max_reach, normal, e0, e1, d00, d01, d11, inv)  # fmt: skip
+                                                # the face's own corners lie in its box: most of the entries here
+                                                if i != t[0] and i != t[1] and i != t[2]:
+                                                    p, w, g = self.x[i], self.travel[i], self.grow[i]
+                                                    reach = ti.min(ti.max(thickness + g + face_grow, 1.5 * thickness),
+                                                                   max_reach)  # fmt: skip
+                                                    self._test_pair(i, f, p - a, p + w - a - face_travel, reach,
+                                                                    max_reach, normal, e0, e1, d00, d01, d11,
+                                                                    inv)  # fmt: skip
         ti.loop_config(serialize=_SERIAL)
         for i in range(n):
             count = 0
@@ -546,7 +580,34 @@ class ClothSolver:
                         if self.previous[i, m] == f:
                             side = self.previous_side[i, m]
                     count = self._insert_candidate(i, count, f, ti.abs(signed), side)
+            # only a still vertex's: a sliding one leaves the kept face for a dropped one before the next search
+            # (with the moving ones' dropped too, a vest's half fold ended with 2.3 % of faces crossed, not 1.1 %)
+            if self.active[i] == 0:
+                count = self._drop_same_points(i, count, _SAME_POINT * thickness)
             self.n_candidates[i] = count
+
+    @ti.func
+    def _drop_same_points(self, i, count, tolerance):
+        """Keep one of the candidates whose nearest face points coincide: a vertex over a vertex of the other
+        layer lies over all the faces around it, and over an edge over both its faces, each pushing it the same way.
+        Returns the new count (the order, by distance, is kept)."""
+        kept = 0
+        for k in range(count):
+            t = self.face[self.candidate[i, k]]
+            a, b, c = self.x[t[0]], self.x[t[1]], self.x[t[2]]
+            bary = ti.max(_barycentric(self.x[i], a, b, c), 0.0)
+            point = (bary[0] * a + bary[1] * b + bary[2] * c) / ti.max(bary.sum(), _EPS)
+            same = False
+            for j in range(kept):
+                if (point - self.candidate_point[i, j]).norm() < tolerance:
+                    same = True
+            if not same:
+                self.candidate[i, kept] = self.candidate[i, k]
+                self.candidate_distance[i, kept] = self.candidate_distance[i, k]
+                self.candidate_side[i, kept] = self.candidate_side[i, k]
+                self.candidate_point[i, kept] = point
+                kept += 1
+        return kept
 
     @ti.func
     def _test_pair(self, i, f, d, d_next, reach, max_reach, normal, e0, e1, d00, d01, d11, inv):
@@ -556,10 +617,7 @@ class ClothSolver:
         if (ti.min(ti.abs(signed), ti.abs(signed_next)) < reach or signed * signed_next <= 0.0) and ti.abs(
             signed
         ) < max_reach:
-            t = self.face[f]
-            if (self._inside(d, e0, e1, d00, d01, d11, inv) or self._inside(d_next, e0, e1, d00, d01, d11, inv)) and (
-                t[0] != i and t[1] != i and t[2] != i
-            ):
+            if self._inside(d, e0, e1, d00, d01, d11, inv) or self._inside(d_next, e0, e1, d00, d01, d11, inv):
                 k = ti.atomic_add(self.n_raw[i], 1)
                 if k < _RAW_PER_VERTEX:
                     self.raw_face[i, k] = f

@@ -250,9 +250,10 @@ def _searched_pairs(env: ClothEnv, x: np.ndarray) -> set[tuple[int, int]]:
     solver.x.from_numpy(_padded(solver, x))
     solver.n_candidates.fill(0)
     solver.assume_motion(0.0)
+    solver.v.fill(0.0)
     solver.x_ref.fill(np.inf)  # every vertex active: nothing is kept from an earlier search
     n, max_reach = solver.n_vertices, 0.03
-    solver._mark_active_kernel(n, 1.0, 0.1 * thickness, 0.5 * max_reach, 0.25 * max_reach)
+    solver._mark_active_kernel(n, 1.0, 0.05, 0.1 * thickness, 0.5 * max_reach, 0.25 * max_reach)
     solver._find_candidates_kernel(n, solver.n_faces, env._topology(env.garment).max_edge_m, thickness, max_reach)
     counts, faces = solver.n_candidates.to_numpy()[:n], solver.candidate.to_numpy()[:n]
     return {(i, int(faces[i, k])) for i in range(n) for k in range(counts[i])}
@@ -273,6 +274,65 @@ def test_a_far_flung_vertex_coarsens_the_collision_grid_without_losing_pairs(env
     assert {p for p in reference if p[0] != far and p[1] not in touching} <= found
     blown[far] = np.nan
     assert {p for p in reference if p[0] != far and p[1] not in touching} <= _searched_pairs(env, blown)
+
+
+def _nearest_face_points(x: np.ndarray, faces: np.ndarray, vertex: int, face_ids) -> np.ndarray:
+    """The points of the faces nearest the vertex's projection (barycentric coordinates clamped to the face)."""
+    points = []
+    for f in face_ids:
+        a, b, c = x[faces[f]]
+        v0, v1, v2 = b - a, c - a, x[vertex] - a
+        d00, d01, d11, d20, d21 = v0 @ v0, v0 @ v1, v1 @ v1, v2 @ v0, v2 @ v1
+        v = (d11 * d20 - d01 * d21) / (d00 * d11 - d01 * d01)
+        w = (d00 * d21 - d01 * d20) / (d00 * d11 - d01 * d01)
+        bary = np.maximum([1 - v - w, v, w], 0.0)
+        points.append(bary @ np.array([a, b, c]) / bary.sum())
+    return np.array(points).reshape(-1, 3)
+
+
+def test_a_still_vertex_keeps_one_candidate_per_face_point(env):
+    """The layers of a flat shirt lie vertex over vertex in places: such a vertex lies over all the faces around
+    the one below it, each pushing it the same way. Once the cloth is still, a search keeps one of them; every
+    face point a vertex had is still covered by a kept candidate."""
+    mesh = garment("tshirt_short")
+    x = env.reset(mesh, 0, ResetOptions(perfect=True, settle_steps=4)).vertices
+    solver, thickness = env.solver, env.material.thickness_m
+    moving = _searched_pairs(env, x)  # every vertex active: nothing dropped
+    n, max_reach = solver.n_vertices, 0.03
+    assert solver._mark_active_kernel(n, 1.0, 0.05, 0.1 * thickness, 0.5 * max_reach, 0.25 * max_reach) == 0
+    solver._find_candidates_kernel(n, solver.n_faces, env._topology(mesh).max_edge_m, thickness, max_reach)
+    counts, faces = solver.n_candidates.to_numpy()[:n], solver.candidate.to_numpy()[:n]
+    still = {(i, int(faces[i, k])) for i in range(n) for k in range(counts[i])}
+    assert still < moving and len(still) < 0.8 * len(moving)
+    for i in range(n):
+        before = [f for v, f in moving if v == i]
+        if not before:
+            continue
+        kept = _nearest_face_points(x, mesh.faces, i, [f for v, f in still if v == i])
+        assert len(kept) > 0
+        gaps = np.linalg.norm(kept[:, None] - kept[None], axis=2)[np.triu_indices(len(kept), 1)]
+        assert (gaps >= 0.1 * thickness).all(), "two kept candidates push at the same point"
+        dropped = _nearest_face_points(x, mesh.faces, i, before)
+        assert np.linalg.norm(dropped[:, None] - kept[None], axis=2).min(axis=1).max() < 0.1 * thickness
+
+
+def test_free_vertices_are_expected_to_travel_at_their_velocity_held_ones_with_their_gripper(env):
+    """The travel a search allows for until the next one: a free vertex's velocity times the interval (the last
+    step's mean motion lags it), a held vertex's share of its gripper's travel this step."""
+    mesh = garment("vest", 0, COARSE)
+    env.reset(mesh, 0, ResetOptions(perfect=True, settle_steps=2))
+    solver, n = env.solver, env.solver.n_vertices
+    held = np.full(n, -1, np.int32)
+    held[:5] = 0  # the first five vertices held by the left gripper
+    solver.set_grasp(held, np.zeros((n, 3)))
+    velocity = np.array([0.2, -0.1, 0.05])
+    solver.v.from_numpy(_padded(solver, np.tile(velocity, (n, 1))))
+    gripper_travel = np.array([0.0, 0.02, 0.01])  # this step's, metres
+    solver._begin_step_kernel(n, gripper_travel, np.zeros(3), 0.0025)
+    solver._mark_active_kernel(n, 0.25, 0.0125, 1e-4, 0.015, 0.0075)
+    travel = solver.travel.to_numpy()[:n]
+    np.testing.assert_allclose(travel[5:], np.tile(0.0125 * velocity, (n - 5, 1)), rtol=1e-5)
+    np.testing.assert_allclose(travel[:5], np.tile(0.25 * gripper_travel, (5, 1)), rtol=1e-5)
 
 
 def test_grasping_squeezed_layers_does_not_fling_the_cloth(env):
