@@ -104,8 +104,9 @@ class ClothSolver:
         self.hashed_lo = ti.Vector.field(3, ti.f32, V * _CELLS_PER_VERTEX)  # their path's box
         self.hashed_hi = ti.Vector.field(3, ti.f32, V * _CELLS_PER_VERTEX)
         self.x_step = ti.Vector.field(3, ti.f32, V)  # positions at the start of the control step
-        self.motion = ti.Vector.field(3, ti.f32, V)  # travel in the last control step (the estimate for this one)
-        self.uncertain = ti.field(ti.f32, V)  # how far it may be off, at least half its length
+        # travel in the last control step; a held vertex's: its gripper's in this one
+        self.motion = ti.Vector.field(3, ti.f32, V)
+        self.uncertain = ti.field(ti.f32, V)  # how far a travel estimate may be off: half that travel
         self.travel = ti.Vector.field(3, ti.f32, V)  # expected travel until the next search
         self.grow = ti.field(ti.f32, V)  # how far the vertex may be off that
         self.raw_face = ti.field(ti.i32, (V, _RAW_PER_VERTEX))
@@ -447,12 +448,12 @@ class ClothSolver:
     def _find_candidates(self, n, n_faces, cell, thickness, max_reach):
         """Faces near each vertex (projection inside the face), its rest-pose neighbours excluded.
 
-        Until the next search a vertex is expected to travel as far as in the last step (scaled to the
-        interval), give or take half that (``grow``); a face travels with its corners. A pair is a candidate when
-        the vertex is within reach of the face's plane now or at its expected place at the next search, or
-        crosses the plane in between: reach is the thickness plus both uncertainties, at least 1.5 thicknesses;
-        pairs farther than ``max_reach`` now are left out. Co-moving cloth thus needs no more reach than still
-        cloth. Vertices are binned by the box of their path into a dense grid over all their boxes; each face
+        Until the next search a vertex is expected to travel as :meth:`_mark_active` says, give or take half its
+        last step's travel scaled to the interval (``grow``); a face travels with its corners. A pair is a
+        candidate when the vertex is within reach of the face's plane now or at its expected place at the next
+        search, or crosses the plane in between: reach is the thickness plus both uncertainties, at least 1.5
+        thicknesses; pairs farther than ``max_reach`` now are left out. Co-moving cloth thus needs no more reach
+        than still cloth. Vertices are binned by the box of their path into a dense grid over all their boxes; each face
         visits the cells of its path's box grown by its reach along its normal (a still face: only the active
         vertices there), and a pair of overlapping boxes is tested in one cell only, the one holding the overlap's
         lowest corner. A still vertex keeps its candidates among still faces.
