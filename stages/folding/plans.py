@@ -92,11 +92,16 @@ def _inside(point: np.ndarray, a: np.ndarray, b: np.ndarray, inside: np.ndarray)
     return bool(np.dot(across(point), across(inside)) > 0)
 
 
+def _centre(keypoints: Mapping[str, np.ndarray]) -> np.ndarray:
+    """The keypoints' mean: a point on the garment's middle."""
+    return np.mean([np.asarray(v, float) for v in keypoints.values()], axis=0)
+
+
 def carried(move: Move, keypoints: Mapping[str, np.ndarray]) -> Move:
     """``move`` without the picks its ``leave_inside`` lines leave lying (a cuff already on the body)."""
     if not move.leave_inside:
         return move
-    centre = np.mean([np.asarray(v, float) for v in keypoints.values()], axis=0)
+    centre = _centre(keypoints)
     keep = [
         i for i, (a, b) in enumerate(move.leave_inside)
         if not _inside(point_of(keypoints, move.picks[i]), point_of(keypoints, a), point_of(keypoints, b), centre)
@@ -361,7 +366,7 @@ def plan_move(
     move = carried(move, keypoints)
     assignment = assign_grippers(move, keypoints)
     target_of = dict(zip(move.picks, move.targets))
-    centre = np.mean([np.asarray(v, float) for v in keypoints.values()], axis=0)
+    centre = _centre(keypoints)
     pick, place = {}, {}
     for g, name in assignment.items():
         p = point_of(keypoints, name)
