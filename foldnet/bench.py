@@ -73,9 +73,14 @@ def bench_meshes(per_template: int = 40, edge_length_m: float = MeshConfig.edge_
     }  # fmt: skip
 
 
-def bench_sim(vertex_targets: tuple[int, ...] = (2000, 4000, 8000), self_collision: bool = True) -> list[dict]:
+def bench_sim(vertex_targets: tuple[int, ...] = (2000, 4000, 8000), self_collision: bool = True,
+              repeats: int = 3) -> list[dict]:  # fmt: skip
     """Half folds of a short-sleeved t-shirt at several resolutions: substeps per second with everything a step
-    does (self-collision searches, grippers, reading the state back), and the real-time factor of the fold."""
+    does (self-collision searches, grippers, reading the state back), and the real-time factor of the fold.
+
+    Each fold is run ``repeats`` times (the same trajectory: a perfect start, seed 0); the figures are the fastest
+    run's, as ``timeit`` reports, because on a shared machine the slower runs measure the neighbours' load (the
+    runs' rates are listed too)."""
     from stages.simulation.env import ClothEnv, ResetOptions, SimConfig
     from stages.simulation.scripted import half_fold
 
@@ -88,15 +93,19 @@ def bench_sim(vertex_targets: tuple[int, ...] = (2000, 4000, 8000), self_collisi
         edge = MeshConfig.edge_length_m * float(np.sqrt(reference / target))
         mesh = synthesize_mesh(template, 0, MeshConfig(edge_length_m=edge))
         env.reset(mesh, 0, ResetOptions(perfect=True, settle_steps=1))  # compiles kernels on first use
-        env.reset(mesh, 0, ResetOptions(perfect=True, settle_steps=0))
-        start = time.perf_counter()
-        frames = half_fold(env)
-        wall = time.perf_counter() - start
+        walls = []
+        for _ in range(repeats):
+            env.reset(mesh, 0, ResetOptions(perfect=True, settle_steps=0))
+            start = time.perf_counter()
+            frames = half_fold(env)
+            walls.append(time.perf_counter() - start)
+        wall = min(walls)
         substeps = len(frames) * config.substeps
         results.append({
             "vertices": len(mesh.vertices),
             "self_collision": self_collision,
             "substeps_per_second": substeps / wall,
+            "substeps_per_second_runs": [substeps / w for w in walls],
             "ms_per_substep": 1e3 * wall / substeps,
             "substep_dt_s": config.control_dt_s / config.substeps,
             "collision_searches_per_step": config.collision_detections if self_collision else 0,

@@ -394,3 +394,14 @@ def test_cloth_on_cloth_friction_stops_a_sliding_layer_as_coulomb_friction_would
         assert top == pytest.approx(0.3**2 / (2 * mu * 9.81), rel=0.3)  # decelerated at mu g until it stops
         assert abs(bottom) < 0.001  # the table's friction holds the bottom sheet
     assert abs(free_bottom) < 0.001
+
+
+def test_the_sim_benchmark_reports_the_fastest_of_its_identical_runs():
+    from foldnet.bench import bench_sim
+
+    (result,) = bench_sim((400,), repeats=2)
+    runs = result["substeps_per_second_runs"]
+    assert len(runs) == 2 and all(rate > 0 for rate in runs)
+    assert result["substeps_per_second"] == max(runs)
+    assert result["ms_per_substep"] == pytest.approx(1e3 / max(runs))
+    assert 300 < result["vertices"] < 600
