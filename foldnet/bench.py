@@ -80,7 +80,8 @@ def bench_sim(vertex_targets: tuple[int, ...] = (2000, 4000, 8000), self_collisi
 
     Each fold is run ``repeats`` times (the same trajectory: a perfect start, seed 0); the figures are the fastest
     run's, as ``timeit`` reports, because on a shared machine the slower runs measure the neighbours' load (the
-    runs' rates are listed too)."""
+    runs' rates are listed too). Substeps are those the solver ran: steps the garment slept through (see
+    ``ClothEnv.asleep``) count towards the real-time factor only."""
     from stages.simulation.env import ClothEnv, ResetOptions, SimConfig
     from stages.simulation.scripted import half_fold
 
@@ -96,11 +97,12 @@ def bench_sim(vertex_targets: tuple[int, ...] = (2000, 4000, 8000), self_collisi
         walls = []
         for _ in range(repeats):
             env.reset(mesh, 0, ResetOptions(perfect=True, settle_steps=0))
-            start = time.perf_counter()
+            simulated, start = env.simulated_steps, time.perf_counter()
             frames = half_fold(env)
             walls.append(time.perf_counter() - start)
         wall = min(walls)
-        substeps = len(frames) * config.substeps
+        simulated = env.simulated_steps - simulated
+        substeps = simulated * config.substeps  # the steps the garment slept through are not counted
         results.append({
             "vertices": len(mesh.vertices),
             "self_collision": self_collision,
@@ -109,6 +111,8 @@ def bench_sim(vertex_targets: tuple[int, ...] = (2000, 4000, 8000), self_collisi
             "ms_per_substep": 1e3 * wall / substeps,
             "substep_dt_s": config.control_dt_s / config.substeps,
             "collision_searches_per_step": config.collision_detections if self_collision else 0,
+            "steps": len(frames),
+            "steps_asleep": len(frames) - simulated,
             "action": "half fold (grasp both waist corners, carry to the shoulders, release, settle)",
             "simulated_s": frames[-1].time_s,
             "wall_s": wall,

@@ -34,8 +34,9 @@ from .expert import NoiseConfig
 from .metric import FoldMetricConfig
 
 # part of every episode id: bumped when the same settings simulate differently (2: collision searches that estimate
-# travel from the velocity, 2026-12-18), so that older episodes are not taken for new ones
-DEMOS_CODE_VERSION = "demos-2"
+# travel from the velocity; 3: a resting garment sleeps; both 2026-12-18), so that older episodes are not taken for
+# new ones
+DEMOS_CODE_VERSION = "demos-3"
 VIDEO_KEY = "observation.images.head"
 ROBOT_TYPE = "foldnet_bimanual_ur10e"
 FPS = round(1.0 / DEMO_SIM.control_dt_s)

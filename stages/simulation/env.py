@@ -39,6 +39,12 @@ class SimConfig(BaseModel):
         "(n = 4 at 20 substeps: every 5th substep; more: fewer leaks)",
     )
     self_collision: bool = True
+    # a 4K shirt laid flat (a perfect reset) moves slower than this everywhere after about 15 steps (0.75 s)
+    sleep_speed_m_s: float = Field(
+        4e-4, ge=0,
+        description="while nothing is held and no free vertex moved faster than this over the last step, the garment "
+        "sleeps: it is held still and its steps are not simulated (0: never)",
+    )  # fmt: skip
     gravity_m_s2: float = Field(9.81, ge=0)
     material: ClothMaterial = ClothMaterial()
     grippers: GripperConfig = GripperConfig()
@@ -94,6 +100,7 @@ class ClothEnv:
         self.keypoint_vertices: dict[str, tuple[int, ...]] = {}
         self.flipped = False
         self.time_s = 0.0
+        self.simulated_steps = 0  # control steps the solver ran (a sleeping garment's are skipped), since creation
         self._last_motion_m = _UNKNOWN_MOTION_M
 
     # ---- episode -------------------------------------------------------------------------------------------
@@ -170,6 +177,13 @@ class ClothEnv:
         target = self.keypoint_vertices[keypoint] if keypoint else None
         return grasp_succeeded(self.grippers[gripper], self.config.grippers, self.solver.positions(), target)
 
+    def asleep(self) -> bool:
+        """Whether the garment sleeps through the next step: nothing held and the last step's fastest free vertex
+        slower than ``sleep_speed_m_s`` (as rigid-body engines put resting bodies to sleep; nothing but a grasp
+        can move it then, since the grippers touch the cloth only through what they hold)."""
+        limit_m = self.config.sleep_speed_m_s * self.config.control_dt_s
+        return self._last_motion_m < limit_m and not any(len(g.grasped) for g in self.grippers.values())
+
     # ---- internals -----------------------------------------------------------------------------------------
     def _topology(self, garment: GarmentMesh) -> ClothTopology:
         """The current garment's topology, built once per garment (episodes usually repeat a garment)."""
@@ -195,6 +209,10 @@ class ClothEnv:
         damping = float(np.exp(-m.damping_per_s * dt))
         edge = self._topology(self.garment).max_edge_m
         for _ in range(steps):
+            if self.asleep():
+                self.solver.hold_still()
+                self.time_s += cfg.control_dt_s
+                continue
             # Search as often as the motion needs: about once per half thickness of the fastest free vertex's
             # travel in the last step, at most `collision_detections` times per step.
             searches = int(np.clip(np.ceil(self._last_motion_m / (0.5 * m.thickness_m)), 1, cfg.collision_detections))
@@ -204,6 +222,7 @@ class ClothEnv:
                 m.friction_cloth, edge, _STILL * m.thickness_m,
             )
             self.time_s += cfg.control_dt_s
+            self.simulated_steps += 1
 
     def _settle(self, steps: int) -> None:
         still = {g: self.grippers[g].position.copy() for g in GRIPPERS}

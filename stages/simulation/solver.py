@@ -196,6 +196,10 @@ class ClothSolver:
         self._refresh_inverse_mass(self.n_vertices)
         self.search_next_substep()  # held vertices now move with their gripper
 
+    def hold_still(self) -> None:
+        """Stop every vertex where it is (a garment put to sleep; its next step starts from rest)."""
+        self.v.fill(0.0)
+
     def search_next_substep(self) -> None:
         """Search collision candidates before the next substep, whenever the last search was."""
         self.since_search[None] = 1 << 30

@@ -405,3 +405,29 @@ def test_the_sim_benchmark_reports_the_fastest_of_its_identical_runs():
     assert result["substeps_per_second"] == max(runs)
     assert result["ms_per_substep"] == pytest.approx(1e3 / max(runs))
     assert 300 < result["vertices"] < 600
+
+
+def test_a_settled_garment_sleeps_until_a_gripper_grasps_it():
+    """Nothing held and every vertex slower than the sleep speed: steps are not simulated and nothing moves, while
+    the grippers move about above it; a grasp wakes the garment and lifts its corner. With the sleep speed 0 the
+    same settling is simulated throughout."""
+    mesh = garment("tshirt_short", 1, COARSE)
+    sleeper, insomniac = ClothEnv(), ClothEnv(SimConfig(sleep_speed_m_s=0.0))
+    for env in (sleeper, insomniac):
+        env.reset(mesh, 0, ResetOptions(perfect=True, settle_steps=40))
+    assert sleeper.asleep() and not insomniac.asleep()
+    assert sleeper.simulated_steps < 40 == insomniac.simulated_steps
+    x, ran = sleeper.solver.positions(), sleeper.simulated_steps
+    corner = sleeper.keypoints()["waist_left"]
+    tip = corner * (1, 1, 0) + (0, 0, 0.002)
+    for obs in move(sleeper, tip, False, PARK, False):  # the open gripper comes down onto the cloth
+        np.testing.assert_array_equal(obs.vertices, x)
+    assert sleeper.simulated_steps == ran
+    assert np.abs(sleeper.solver.velocities()).max() == 0.0, "a sleeping garment is at rest"
+    np.testing.assert_allclose(x, insomniac.solver.positions(), atol=2e-4)  # asleep where it would have rested
+    sleeper.step(make_action(tip, True, PARK, False))
+    assert not sleeper.asleep()
+    for obs in move(sleeper, tip + (0, 0, 0.2), True, PARK, False):
+        pass
+    assert sleeper.simulated_steps > ran
+    assert obs.keypoints["waist_left"][2] > 0.15, "the grasp woke the garment and lifted its corner"
