@@ -97,11 +97,11 @@ def bench_sim(vertex_targets: tuple[int, ...] = (2000, 4000, 8000), self_collisi
         walls = []
         for _ in range(repeats):
             env.reset(mesh, 0, ResetOptions(perfect=True, settle_steps=0))
-            simulated, start = env.simulated_steps, time.perf_counter()
+            steps_before, start = env.simulated_steps, time.perf_counter()
             frames = half_fold(env)
             walls.append(time.perf_counter() - start)
         wall = min(walls)
-        simulated = env.simulated_steps - simulated
+        simulated = env.simulated_steps - steps_before  # the runs follow one trajectory: the last run's count
         substeps = simulated * config.substeps  # the steps the garment slept through are not counted
         results.append({
             "vertices": len(mesh.vertices),
