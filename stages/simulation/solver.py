@@ -120,6 +120,8 @@ class ClothSolver:
         self.candidate_side = ti.field(ti.f32, (V, K))
         self.candidate_point = ti.Vector.field(3, ti.f32, (V, K))  # the face point nearest the vertex, at search
         self.n_candidates = ti.field(ti.i32, V)
+        # each candidate face's corners, stored with it: every substep's contacts read them (one load fewer)
+        self.candidate_corners = ti.Vector.field(3, ti.i32, (V, K))
         self.previous = ti.field(ti.i32, (V, K))  # last search's candidates, whose recorded sides persist
         self.previous_side = ti.field(ti.f32, (V, K))
         self.n_previous = ti.field(ti.i32, V)
@@ -330,7 +332,7 @@ class ClothSolver:
             ti.loop_config(serialize=_SERIAL)  # corrections also go to the face's vertices (atomic when parallel)
             for i in range(n):  # vertex-triangle: restore `thickness` on the side recorded at detection
                 for k in range(self.n_candidates[i]):
-                    f = self.face[self.candidate[i, k]]
+                    f = self.candidate_corners[i, k]
                     a, b, c = self.x[f[0]], self.x[f[1]], self.x[f[2]]
                     normal = (b - a).cross(c - a)
                     ln = normal.norm()
@@ -590,6 +592,8 @@ class ClothSolver:
             if self.active[i] == 0:
                 count = self._drop_same_points(i, count, _SAME_POINT * thickness)
             self.n_candidates[i] = count
+            for k in range(count):
+                self.candidate_corners[i, k] = self.face[self.candidate[i, k]]
 
     @ti.func
     def _drop_same_points(self, i, count, tolerance):
