@@ -57,6 +57,14 @@ def _linear(q, origin, dims):
 
 
 @ti.func
+def _boxes_overlap(lo_a, hi_a, lo_b, hi_b):
+    """Whether two boxes overlap (touching counts). Written per component: a vector's ``all()`` makes constant
+    vectors, which a parallel loop reloads from memory on every use."""
+    return (lo_a[0] <= hi_b[0] and lo_a[1] <= hi_b[1] and lo_a[2] <= hi_b[2] and hi_a[0] >= lo_b[0]
+            and hi_a[1] >= lo_b[1] and hi_a[2] >= lo_b[2])  # fmt: skip
+
+
+@ti.func
 def _barycentric(p, a, b, c):
     """Barycentric coordinates of p's projection onto the triangle's plane (all >= 0 inside)."""
     v0, v1, v2 = b - a, c - a, p - a
@@ -129,6 +137,10 @@ class ClothSolver:
         self.ring_id = ti.field(ti.i32, V * _MAX_RING)
         # substeps since the last collision search: the searches keep their spacing across control steps
         self.since_search = ti.field(ti.i32, ())
+        # the search grid, handed from the binning to the faces' pass through fields (see _face_pass)
+        self.grid_box = ti.Vector.field(3, ti.f32, 3)  # lowest corner, highest corner, cell size (metres)
+        self.grid_shape = ti.Vector.field(3, ti.i32, 2)  # first cell, cells per axis
+        self.grid_used = ti.field(ti.i32, ())  # cells in use
         self.n_vertices = 0
         self.n_faces = 0
 
@@ -464,6 +476,13 @@ class ClothSolver:
         vertices there), and a pair of overlapping boxes is tested in one cell only, the one holding the overlap's
         lowest corner. A still vertex keeps its candidates among still faces.
         """
+        self._bin_vertices(n, cell)
+        self._face_pass(n_faces, cell, thickness, max_reach)
+        self._merge_candidates(n, thickness)
+
+    @ti.func
+    def _bin_vertices(self, n, cell):
+        """Keep the last candidates as previous ones and bin the vertices' path boxes into the grid."""
         ti.loop_config(serialize=_SERIAL)
         for i in range(n):
             self.n_previous[i] = self.n_candidates[i]
@@ -493,6 +512,9 @@ class ClothSolver:
         used = dims[0] * dims[1] * dims[2]
         if not ((dims >= 1).all() and (dims <= _GRID_CELLS).all() and used <= _GRID_CELLS):
             origin, dims, used = ti.Vector([0, 0, 0]), ti.Vector([1, 1, 1]), 1  # non-finite positions: one cell
+        self.grid_box[0], self.grid_box[1], self.grid_box[2] = grid_lo, grid_hi, size
+        self.grid_shape[0], self.grid_shape[1] = origin, dims
+        self.grid_used[None] = used
         ti.loop_config(serialize=_SERIAL)
         for s in range(2 * used):
             self.cell_count[s] = 0
@@ -515,8 +537,17 @@ class ClothSolver:
                 first = ti.i32(qx == lo[0]) | (ti.i32(qy == lo[1]) << 1) | (ti.i32(qz == lo[2]) << 2)
                 self.hashed[e], self.hashed_code[e] = i, (qx << 3) | first
                 self.hashed_lo[e], self.hashed_hi[e] = self.box_lo[i], self.box_hi[i]
+
+    @ti.func
+    def _face_pass(self, n_faces, cell, thickness, max_reach):
+        """Each face tests the vertices binned near it and records the pairs that pass in their raw lists."""
         ti.loop_config(serialize=_SERIAL)
         for f in range(n_faces):
+            # Read from fields inside the loop: values from the kernel's top level become global temporaries,
+            # which a parallel loop reloads on every use (with those and vector all()s, a 4K half fold's faces'
+            # passes on the parallel path took 14-17 % longer on one CPU thread)
+            grid_lo, grid_hi, size = self.grid_box[0], self.grid_box[1], self.grid_box[2]
+            origin, dims, used = self.grid_shape[0], self.grid_shape[1], self.grid_used[None]
             t = self.face[f]
             a, b, c = self.x[t[0]], self.x[t[1]], self.x[t[2]]
             e0, e1 = b - a, c - a
@@ -542,7 +573,7 @@ class ClothSolver:
                 lo_x -= grown
                 # a torn or non-finite face must not stall the search: it reaches at most this far
                 hi_x = ti.min(hi_x + grown, lo_x + _MAX_FACE_CELLS * cell)
-                if (lo_x <= grid_hi).all() and (hi_x >= grid_lo).all():
+                if _boxes_overlap(lo_x, hi_x, grid_lo, grid_hi):
                     lo, hi = self._grid_cell(lo_x, size, origin, dims), self._grid_cell(hi_x, size, origin, dims)
                     for qz in range(lo[2], hi[2] + 1):
                         for qy in range(lo[1], hi[1] + 1):
@@ -557,7 +588,7 @@ class ClothSolver:
                                     for e in range(first, last):
                                         code = self.hashed_code[e]
                                         if (code & need) == need and ((code & 1) != 0 or (code >> 3) == lo[0]):
-                                            if (self.hashed_hi[e] >= lo_x).all() and (self.hashed_lo[e] <= hi_x).all():
+                                            if _boxes_overlap(lo_x, hi_x, self.hashed_lo[e], self.hashed_hi[e]):
                                                 i = self.hashed[e]
                                                 # the face's own corners lie in its box: most of the entries here
                                                 if i != t[0] and i != t[1] and i != t[2]:
@@ -567,6 +598,10 @@ class ClothSolver:
                                                     self._test_pair(i, f, p - a, p + w - a - face_travel, reach,
                                                                     max_reach, normal, e0, e1, d00, d01, d11,
                                                                     inv)  # fmt: skip
+
+    @ti.func
+    def _merge_candidates(self, n, thickness):
+        """Each vertex's candidates: the still faces it keeps, then its raw pairs beyond its rest neighbourhood."""
         ti.loop_config(serialize=_SERIAL)
         for i in range(n):
             count = 0
