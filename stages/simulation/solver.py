@@ -544,7 +544,7 @@ class ClothSolver:
         ti.loop_config(serialize=_SERIAL)
         for f in range(n_faces):
             # Read from fields inside the loop: values from the kernel's top level become global temporaries,
-            # which a parallel loop reloads on every use (with those and vector all()s, a 4K half fold's faces'
+            # which a parallel loop reloads on every use (before this and _boxes_overlap, a 4K half fold's faces'
             # passes on the parallel path took 14-17 % longer on one CPU thread)
             grid_lo, grid_hi, size = self.grid_box[0], self.grid_box[1], self.grid_box[2]
             origin, dims, used = self.grid_shape[0], self.grid_shape[1], self.grid_used[None]
