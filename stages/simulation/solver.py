@@ -28,12 +28,11 @@ _SERIAL = current_backend() == "cpu" and os.environ.get("FOLDNET_PARALLEL_LOOPS"
 
 CANDIDATES_PER_VERTEX = 12
 _MAX_RING = 48  # average size of a vertex's 2-ring neighbourhood we have room for (about 19 on our meshes)
-_CELLS_PER_VERTEX = 64  # a vertex's box spans at most 5 x 3 x 3 cells (see _GRID_CELL_SHAPE)
 _RAW_PER_VERTEX = 32  # room for a vertex's faces that pass the tests before the rest-pose filter
 _GRID_CELLS = 1 << 16  # most cells of the collision grid (coarser cells when a garment's bounds need more)
-# A grid cell, in units of the search's cell size: half as long along x (the rows a face scans), where it costs no
-# extra lookups, so that a row holds fewer vertices that are not near the face (about 5 % faster than cubes)
-_GRID_CELL_SHAPE = (0.5, 1.0, 1.0)
+# A grid cell, in units of the search's cell size: half of one, and a quarter along x (the rows a face scans, where
+# more cells cost no more lookups), so that the cells a face looks in hold few vertices that are not near it
+_GRID_CELL_SHAPE = (0.25, 0.5, 0.5)
 _EPS = 1e-9
 # a still vertex's candidates whose nearest face points are closer than this (in thicknesses) push it alike
 _SAME_POINT = 0.1
@@ -106,11 +105,9 @@ class ClothSolver:
         self.cell_fill = ti.field(ti.i32, 2 * _GRID_CELLS)
         self.box_lo = ti.Vector.field(3, ti.f32, V)  # a vertex's path box until the next search
         self.box_hi = ti.Vector.field(3, ti.f32, V)
-        self.hashed = ti.field(ti.i32, V * _CELLS_PER_VERTEX)  # vertex ids by cell
-        # their cell's x index * 8 + bits for whether it is the first cell of their box along x, y, z
-        self.hashed_code = ti.field(ti.i32, V * _CELLS_PER_VERTEX)
-        self.hashed_lo = ti.Vector.field(3, ti.f32, V * _CELLS_PER_VERTEX)  # their path's box
-        self.hashed_hi = ti.Vector.field(3, ti.f32, V * _CELLS_PER_VERTEX)
+        self.hashed = ti.field(ti.i32, V)  # vertex ids by the cell of their path box's lowest corner
+        self.hashed_lo = ti.Vector.field(3, ti.f32, V)  # their path's box
+        self.hashed_hi = ti.Vector.field(3, ti.f32, V)
         self.x_step = ti.Vector.field(3, ti.f32, V)  # positions at the start of the control step
         # travel in the last control step; a held vertex's: its gripper's in this one
         self.motion = ti.Vector.field(3, ti.f32, V)
@@ -141,6 +138,7 @@ class ClothSolver:
         self.grid_box = ti.Vector.field(3, ti.f32, 3)  # lowest corner, highest corner, cell size (metres)
         self.grid_shape = ti.Vector.field(3, ti.i32, 2)  # first cell, cells per axis
         self.grid_used = ti.field(ti.i32, ())  # cells in use
+        self.grid_reach = ti.Vector.field(3, ti.f32, 2)  # the widest path box of the active, of the still vertices
         self.n_vertices = 0
         self.n_faces = 0
 
@@ -236,7 +234,7 @@ class ClothSolver:
         CPU the whole step is one kernel launch (a launch costs about as much as a substep's work).
         """
         every = max(1, substeps // searches)
-        cell = max(cell, 0.5 * max_reach)  # a vertex's box is at most two cells wide (_CELLS_PER_VERTEX)
+        cell = max(cell, 0.5 * max_reach)  # the unit of the grid's cells and of a face's longest search
         args = (self.n_vertices, self.n_faces, dt, substeps, every, damping_factor, gravity, *starts, *ends,
                 thickness, bool(self_collision), mu_static, mu_dynamic, mu_cloth, cell, still, max_reach)  # fmt: skip
         if _SERIAL:
@@ -471,10 +469,10 @@ class ClothSolver:
         candidate when the vertex is within reach of the face's plane now or at its expected place at the next
         search, or crosses the plane in between: reach is the thickness plus both uncertainties, at least 1.5
         thicknesses; pairs farther than ``max_reach`` now are left out. Co-moving cloth thus needs no more reach
-        than still cloth. Vertices are binned by the box of their path into a dense grid over all their boxes; each face
-        visits the cells of its path's box grown by its reach along its normal (a still face: only the active
-        vertices there), and a pair of overlapping boxes is tested in one cell only, the one holding the overlap's
-        lowest corner. A still vertex keeps its candidates among still faces.
+        than still cloth. Vertices are binned once each, by the lowest corner of their path's box, into a dense grid
+        over all their boxes; each face visits the cells of its path's box grown by its reach along its normal, and
+        below it by the widest vertex box (a still face: only the active vertices there), and tests the boxes
+        there. A still vertex keeps its candidates among still faces.
         """
         self._bin_vertices(n, cell)
         self._face_pass(n_faces, cell, thickness, max_reach)
@@ -491,17 +489,23 @@ class ClothSolver:
                 self.previous_side[i, k] = self.candidate_side[i, k]
                 self.previous_distance[i, k] = self.candidate_distance[i, k]
             self.n_raw[i] = 0
-        # Bin the vertices' path boxes into a dense grid over their bounds, active vertices' entries first, then
-        # the still ones', each part sorted by cell with x fastest: the cells of a row of a face's box are one
-        # contiguous run of entries (no per-cell lookups).
+        # Bin the vertices into a dense grid over their path boxes' bounds, each once, by the cell of its box's
+        # lowest corner: active vertices first, then the still ones, each part sorted by cell with x fastest, so
+        # that the cells of a row of a face's box are one contiguous run of entries (no per-cell lookups). A face
+        # finds the boxes it overlaps by looking as far below its own box as the part's widest box.
         grid_lo = ti.Vector([np.inf, np.inf, np.inf])
         grid_hi = -grid_lo
+        reach_active, reach_still = ti.Vector([0.0, 0.0, 0.0]), ti.Vector([0.0, 0.0, 0.0])
         ti.loop_config(serialize=_SERIAL)
         for i in range(n):
             box_lo, box_hi = self._path_box(i)
             self.box_lo[i], self.box_hi[i] = box_lo, box_hi
             ti.atomic_min(grid_lo, box_lo)  # a reduction when the loop runs in parallel
             ti.atomic_max(grid_hi, box_hi)
+            if self.active[i]:
+                ti.atomic_max(reach_active, box_hi - box_lo)
+            else:
+                ti.atomic_max(reach_still, box_hi - box_lo)
         size = cell * ti.Vector(_GRID_CELL_SHAPE)
         cells, tries = _grid_cells(grid_lo, grid_hi, size), 0
         while cells > _GRID_CELLS and tries < 64:  # a blown-up garment: coarser cells
@@ -515,28 +519,24 @@ class ClothSolver:
         self.grid_box[0], self.grid_box[1], self.grid_box[2] = grid_lo, grid_hi, size
         self.grid_shape[0], self.grid_shape[1] = origin, dims
         self.grid_used[None] = used
+        # rounding must not cost a pair whose boxes just touch: the reach is widened by a micrometre
+        self.grid_reach[0], self.grid_reach[1] = reach_active + 1e-6, reach_still + 1e-6
         ti.loop_config(serialize=_SERIAL)
         for s in range(2 * used):
             self.cell_count[s] = 0
         ti.loop_config(serialize=_SERIAL)
         for i in range(n):
-            lo, hi = self._box_cells(i, size, origin, dims)
-            part = (1 - self.active[i]) * used
-            for qx, qy, qz in ti.ndrange((lo[0], hi[0] + 1), (lo[1], hi[1] + 1), (lo[2], hi[2] + 1)):
-                self.cell_count[part + _linear(ti.Vector([qx, qy, qz]), origin, dims)] += 1
+            q = self._grid_cell(self.box_lo[i], size, origin, dims)
+            self.cell_count[(1 - self.active[i]) * used + _linear(q, origin, dims)] += 1
         ti.loop_config(serialize=True)  # prefix sum: serial on every backend
         for s in range(2 * used):
             self.cell_start[s + 1] = self.cell_start[s] + self.cell_count[s]
             self.cell_fill[s] = self.cell_start[s]
         ti.loop_config(serialize=_SERIAL)
         for i in range(n):
-            lo, hi = self._box_cells(i, size, origin, dims)
-            part = (1 - self.active[i]) * used
-            for qx, qy, qz in ti.ndrange((lo[0], hi[0] + 1), (lo[1], hi[1] + 1), (lo[2], hi[2] + 1)):
-                e = ti.atomic_add(self.cell_fill[part + _linear(ti.Vector([qx, qy, qz]), origin, dims)], 1)
-                first = ti.i32(qx == lo[0]) | (ti.i32(qy == lo[1]) << 1) | (ti.i32(qz == lo[2]) << 2)
-                self.hashed[e], self.hashed_code[e] = i, (qx << 3) | first
-                self.hashed_lo[e], self.hashed_hi[e] = self.box_lo[i], self.box_hi[i]
+            q = self._grid_cell(self.box_lo[i], size, origin, dims)
+            e = ti.atomic_add(self.cell_fill[(1 - self.active[i]) * used + _linear(q, origin, dims)], 1)
+            self.hashed[e], self.hashed_lo[e], self.hashed_hi[e] = i, self.box_lo[i], self.box_hi[i]
 
     @ti.func
     def _face_pass(self, n_faces, cell, thickness, max_reach):
@@ -574,30 +574,24 @@ class ClothSolver:
                 # a torn or non-finite face must not stall the search: it reaches at most this far
                 hi_x = ti.min(hi_x + grown, lo_x + _MAX_FACE_CELLS * cell)
                 if _boxes_overlap(lo_x, hi_x, grid_lo, grid_hi):
-                    lo, hi = self._grid_cell(lo_x, size, origin, dims), self._grid_cell(hi_x, size, origin, dims)
-                    for qz in range(lo[2], hi[2] + 1):
-                        for qy in range(lo[1], hi[1] + 1):
-                            row = _linear(ti.Vector([lo[0], qy, qz]), origin, dims)
-                            # A pair of overlapping boxes is tested in one cell only, the one holding the overlap's
-                            # lowest corner: per axis, the face's first cell or the vertex's.
-                            need = (ti.i32(qy != lo[1]) << 1) | (ti.i32(qz != lo[2]) << 2)
-                            for part in ti.static(range(2)):  # a still face: only the active vertices
-                                if part == 0 or active:
-                                    first = self.cell_start[part * used + row]
-                                    last = self.cell_start[part * used + row + hi[0] - lo[0] + 1]
-                                    for e in range(first, last):
-                                        code = self.hashed_code[e]
-                                        if (code & need) == need and ((code & 1) != 0 or (code >> 3) == lo[0]):
-                                            if _boxes_overlap(lo_x, hi_x, self.hashed_lo[e], self.hashed_hi[e]):
-                                                i = self.hashed[e]
-                                                # the face's own corners lie in its box: most of the entries here
-                                                if i != t[0] and i != t[1] and i != t[2]:
-                                                    p, w, g = self.x[i], self.travel[i], self.grow[i]
-                                                    reach = ti.min(ti.max(thickness + g + face_grow, 1.5 * thickness),
-                                                                   max_reach)  # fmt: skip
-                                                    self._test_pair(i, f, p - a, p + w - a - face_travel, reach,
-                                                                    max_reach, normal, e0, e1, d00, d01, d11,
-                                                                    inv)  # fmt: skip
+                    hi = self._grid_cell(hi_x, size, origin, dims)
+                    for part in ti.static(range(2)):  # a still face: only the active vertices
+                        if part == 0 or active:
+                            lo = self._grid_cell(lo_x - self.grid_reach[part], size, origin, dims)
+                            for qz in range(lo[2], hi[2] + 1):
+                                for qy in range(lo[1], hi[1] + 1):
+                                    row = part * used + _linear(ti.Vector([lo[0], qy, qz]), origin, dims)
+                                    for e in range(self.cell_start[row], self.cell_start[row + hi[0] - lo[0] + 1]):
+                                        if _boxes_overlap(lo_x, hi_x, self.hashed_lo[e], self.hashed_hi[e]):
+                                            i = self.hashed[e]
+                                            # the face's own corners lie in its box: most of the entries here
+                                            if i != t[0] and i != t[1] and i != t[2]:
+                                                p, w, g = self.x[i], self.travel[i], self.grow[i]
+                                                reach = ti.min(ti.max(thickness + g + face_grow, 1.5 * thickness),
+                                                               max_reach)  # fmt: skip
+                                                self._test_pair(i, f, p - a, p + w - a - face_travel, reach,
+                                                                max_reach, normal, e0, e1, d00, d01, d11,
+                                                                inv)  # fmt: skip
 
     @ti.func
     def _merge_candidates(self, n, thickness):
@@ -688,11 +682,6 @@ class ClothSolver:
     def _grid_cell(self, p, size, origin, dims):
         """The grid cell holding point p (clamped to the grid)."""
         return ti.min(ti.max(ti.floor(p / size, ti.i32), origin), origin + dims - 1)
-
-    @ti.func
-    def _box_cells(self, i, size, origin, dims):
-        """The first and last grid cells of vertex i's path box."""
-        return self._grid_cell(self.box_lo[i], size, origin, dims), self._grid_cell(self.box_hi[i], size, origin, dims)
 
     @ti.func
     def _path_box(self, i):
