@@ -244,13 +244,14 @@ def _padded(solver, rows: np.ndarray) -> np.ndarray:
     return _pad(rows, solver.max_vertices)
 
 
-def _searched_pairs(env: ClothEnv, x: np.ndarray) -> set[tuple[int, int]]:
-    """(vertex, face) candidate pairs of a fresh collision search with the cloth at ``x`` and still."""
+def _searched_pairs(env: ClothEnv, x: np.ndarray, v: np.ndarray | None = None) -> set[tuple[int, int]]:
+    """(vertex, face) candidate pairs of a fresh collision search with the cloth at ``x``, still or moving at
+    ``v`` (m/s, over a 0.05 s interval)."""
     solver, thickness = env.solver, env.material.thickness_m
     solver.x.from_numpy(_padded(solver, x))
     solver.n_candidates.fill(0)
     solver.assume_motion(0.0)
-    solver.v.fill(0.0)
+    solver.v.from_numpy(_padded(solver, np.zeros_like(x) if v is None else v))
     solver.x_ref.fill(np.inf)  # every vertex active: nothing is kept from an earlier search
     n, max_reach = solver.n_vertices, 0.03
     solver._mark_active_kernel(n, 1.0, 0.05, 0.1 * thickness, 0.5 * max_reach, 0.25 * max_reach)
@@ -274,6 +275,26 @@ def test_a_far_flung_vertex_coarsens_the_collision_grid_without_losing_pairs(env
     assert {p for p in reference if p[0] != far and p[1] not in touching} <= found
     blown[far] = np.nan
     assert {p for p in reference if p[0] != far and p[1] not in touching} <= _searched_pairs(env, blown)
+
+
+def test_moving_vertices_are_found_by_every_face_their_path_boxes_overlap(env):
+    """Each vertex is binned once, by its path box's lowest corner, so a face must look below its own box by the
+    widest vertex box: the search on the fine grid finds the same pairs as on metre-wide cells (one vertex thrown
+    far away), where every face tests nearly every vertex."""
+    mesh = garment("tshirt_short", 0, COARSE)
+    x = env.reset(mesh, 0, ResetOptions(perfect=True, settle_steps=4)).vertices
+    rng = np.random.default_rng(0)
+    v = np.zeros_like(x)
+    moving = rng.random(len(x)) < 0.3  # a third of the cloth sweeps up to 15 mm in any direction, the rest is still
+    v[moving] = rng.uniform(-0.3, 0.3, (moving.sum(), 3))
+    far = int(np.argmax(x[:, 0]))
+    touching = {f for f, face in enumerate(mesh.faces) if far in face}
+    fine = {p for p in _searched_pairs(env, x, v) if p[0] != far and p[1] not in touching}
+    blown = x.copy()
+    blown[far] = (80.0, -60.0, 40.0)
+    coarse = {p for p in _searched_pairs(env, blown, v) if p[0] != far and p[1] not in touching}
+    assert len({p for p in fine if moving[p[0]]}) > 0.1 * moving.sum(), "moving vertices have candidates"
+    assert fine == coarse
 
 
 def _nearest_face_points(x: np.ndarray, faces: np.ndarray, vertex: int, face_ids) -> np.ndarray:
