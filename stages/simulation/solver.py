@@ -138,7 +138,7 @@ class ClothSolver:
         self.grid_box = ti.Vector.field(3, ti.f32, 3)  # lowest corner, highest corner, cell size (metres)
         self.grid_shape = ti.Vector.field(3, ti.i32, 2)  # first cell, cells per axis
         self.grid_used = ti.field(ti.i32, ())  # cells in use
-        self.grid_reach = ti.Vector.field(3, ti.f32, 2)  # the widest path box of the active, of the still vertices
+        self.grid_reach = ti.Vector.field(3, ti.f32, 2)  # per axis: the widest path box of an active vertex, of a still one
         self.n_vertices = 0
         self.n_faces = 0
 
@@ -584,7 +584,7 @@ class ClothSolver:
                                     for e in range(self.cell_start[row], self.cell_start[row + hi[0] - lo[0] + 1]):
                                         if _boxes_overlap(lo_x, hi_x, self.hashed_lo[e], self.hashed_hi[e]):
                                             i = self.hashed[e]
-                                            # the face's own corners lie in its box: most of the entries here
+                                            # the face's own corners are in its box: skipped before the pair test
                                             if i != t[0] and i != t[1] and i != t[2]:
                                                 p, w, g = self.x[i], self.travel[i], self.grow[i]
                                                 reach = ti.min(ti.max(thickness + g + face_grow, 1.5 * thickness),
