@@ -297,6 +297,21 @@ def test_moving_vertices_are_found_by_every_face_their_path_boxes_overlap(env):
     assert fine == coarse
 
 
+def test_no_candidate_face_touches_the_vertex_s_rest_neighbourhood(env):
+    """The search drops faces with a corner in the vertex's two rings; it skips the ring's scan when no corner lies
+    within the ring's id range, so the ids must be sorted (the layers' vertices are numbered apart)."""
+    mesh = garment("tshirt_short", 0, COARSE)
+    x = env.reset(mesh, 0, ResetOptions(perfect=True, settle_steps=4)).vertices
+    topology = env._topology(env.garment)
+    starts, ids = topology.ring_starts, topology.ring_ids
+    rings = [ids[starts[i] : starts[i + 1]] for i in range(len(x))]
+    assert all((np.diff(ring) > 0).all() for ring in rings)
+    v = np.random.default_rng(1).uniform(-0.2, 0.2, x.shape)  # crumpling motion: faces of all kinds come near
+    pairs = _searched_pairs(env, x, v)
+    assert len(pairs) > len(x)
+    assert not [p for p in pairs if np.isin(mesh.faces[p[1]], rings[p[0]]).any()]
+
+
 def _nearest_face_points(x: np.ndarray, faces: np.ndarray, vertex: int, face_ids) -> np.ndarray:
     """The points of the faces nearest the vertex's projection (barycentric coordinates clamped to the face)."""
     points = []
