@@ -526,16 +526,14 @@ class ClothSolver:
             self.cell_count[s] = 0
         ti.loop_config(serialize=_SERIAL)
         for i in range(n):
-            q = self._grid_cell(self.box_lo[i], size, origin, dims)
-            self.cell_count[(1 - self.active[i]) * used + _linear(q, origin, dims)] += 1
+            self.cell_count[self._vertex_slot(i, size, origin, dims, used)] += 1
         ti.loop_config(serialize=True)  # prefix sum: serial on every backend
         for s in range(2 * used):
             self.cell_start[s + 1] = self.cell_start[s] + self.cell_count[s]
             self.cell_fill[s] = self.cell_start[s]
         ti.loop_config(serialize=_SERIAL)
         for i in range(n):
-            q = self._grid_cell(self.box_lo[i], size, origin, dims)
-            e = ti.atomic_add(self.cell_fill[(1 - self.active[i]) * used + _linear(q, origin, dims)], 1)
+            e = ti.atomic_add(self.cell_fill[self._vertex_slot(i, size, origin, dims, used)], 1)
             self.hashed[e], self.hashed_lo[e], self.hashed_hi[e] = i, self.box_lo[i], self.box_hi[i]
 
     @ti.func
@@ -672,23 +670,28 @@ class ClothSolver:
     def _rest_neighbours(self, i, t):
         """Whether a vertex of face ``t`` lies in vertex i's rest-pose neighbourhood (its two rings)."""
         near = False
-        first, last = self.ring_start[i], self.ring_start[i + 1]
-        if last > first:
-            # The ring's ids are sorted, and the layers' vertices are numbered apart: a face of the other layer has
-            # no corner within the ring's id range (true of 95 % of a flat 4K shirt's pairs that are not neighbours)
-            lowest, highest = self.ring_id[first], self.ring_id[last - 1]
-            if ((lowest <= t[0] and t[0] <= highest) or (lowest <= t[1] and t[1] <= highest)
-                    or (lowest <= t[2] and t[2] <= highest)):  # fmt: skip
-                for q in range(first, last):
-                    r = self.ring_id[q]
-                    if r == t[0] or r == t[1] or r == t[2]:
-                        near = True
+        first, last = self.ring_start[i], self.ring_start[i + 1]  # never empty: a ring holds its vertex
+        # The ring's ids are sorted, and the layers' vertices are numbered apart: a face of the other layer has no
+        # corner within the ring's id range (true of 95 % of a flat 4K shirt's pairs that are not neighbours)
+        lowest, highest = self.ring_id[first], self.ring_id[last - 1]
+        if ((lowest <= t[0] and t[0] <= highest) or (lowest <= t[1] and t[1] <= highest)
+                or (lowest <= t[2] and t[2] <= highest)):  # fmt: skip
+            for q in range(first, last):
+                r = self.ring_id[q]
+                if r == t[0] or r == t[1] or r == t[2]:
+                    near = True
         return near
 
     @ti.func
     def _grid_cell(self, p, size, origin, dims):
         """The grid cell holding point p (clamped to the grid)."""
         return ti.min(ti.max(ti.floor(p / size, ti.i32), origin), origin + dims - 1)
+
+    @ti.func
+    def _vertex_slot(self, i, size, origin, dims, used):
+        """Vertex i's cell in the grid's parts (active vertices' cells, then still ones'): its path box's lowest
+        corner's."""
+        return (1 - self.active[i]) * used + _linear(self._grid_cell(self.box_lo[i], size, origin, dims), origin, dims)
 
     @ti.func
     def _path_box(self, i):
