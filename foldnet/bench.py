@@ -73,6 +73,42 @@ def bench_meshes(per_template: int = 40, edge_length_m: float = MeshConfig.edge_
     }  # fmt: skip
 
 
+class _HostProbe:
+    """The host's speed now: the time per iteration (ns) of a fixed serial Taichi loop, a cache-resident
+    gather-scatter sweep like the solver's constraint sweep. On a shared machine a simulation's speed moves with
+    the neighbours' load (on the project's VM both by up to 1.7x within an hour), so the probe, measured around a
+    benchmark's runs, tells a busy host from slow code. Taichi must be started first."""
+
+    def __init__(self, entries: int = 1 << 16, passes: int = 32):
+        import taichi as ti
+
+        self.iterations = entries * passes
+        points = ti.Vector.field(3, ti.f32, 4096)
+        index = ti.field(ti.i32, entries)
+        index.from_numpy(np.random.default_rng(0).integers(0, 4096, entries).astype(np.int32))
+
+        @ti.kernel
+        def sweep():
+            ti.loop_config(serialize=True)
+            for q in range(passes * entries):
+                k = q % entries
+                d = points[index[k]] - points[index[(k + 1) % entries]]
+                points[index[k]] -= d * (0.5 / ti.sqrt(d.dot(d) + 1.0))
+
+        self._sweep, self._sync = sweep, ti.sync
+        self.measure_ns()  # compiles the kernel
+
+    def measure_ns(self, repeats: int = 3) -> float:
+        """The fastest of ``repeats`` sweeps, in ns per iteration."""
+        best = np.inf
+        for _ in range(repeats):
+            start = time.perf_counter()
+            self._sweep()
+            self._sync()
+            best = min(best, time.perf_counter() - start)
+        return 1e9 * best / self.iterations
+
+
 def bench_sim(vertex_targets: tuple[int, ...] = (2000, 4000, 8000), self_collision: bool = True,
               repeats: int = 3) -> list[dict]:  # fmt: skip
     """Half folds of a short-sleeved t-shirt at several resolutions: substeps per second with everything a step
@@ -81,12 +117,14 @@ def bench_sim(vertex_targets: tuple[int, ...] = (2000, 4000, 8000), self_collisi
     Each fold is run ``repeats`` times (the same trajectory: a perfect start, seed 0); the figures are the fastest
     run's, as ``timeit`` reports, because on a shared machine the slower runs measure the neighbours' load (the
     runs' rates are listed too). Substeps are those the solver ran: steps the garment slept through (see
-    ``ClothEnv.asleep``) count towards the real-time factor only."""
+    ``ClothEnv.asleep``) count towards the real-time factor only. ``host_probe_ns_runs`` is the host's speed just
+    before each run (see :class:`_HostProbe`): where it is slow, so is the run."""
     from stages.simulation.env import ClothEnv, ResetOptions, SimConfig
     from stages.simulation.scripted import half_fold
 
     config = SimConfig(self_collision=self_collision)
     env = ClothEnv(config)
+    probe = _HostProbe()
     template = load_template(DEFAULT_TEMPLATES_DIR / "tshirt_short.yaml")
     reference = len(synthesize_mesh(template, 0).vertices)
     results = []
@@ -94,8 +132,9 @@ def bench_sim(vertex_targets: tuple[int, ...] = (2000, 4000, 8000), self_collisi
         edge = MeshConfig.edge_length_m * float(np.sqrt(reference / target))
         mesh = synthesize_mesh(template, 0, MeshConfig(edge_length_m=edge))
         env.reset(mesh, 0, ResetOptions(perfect=True, settle_steps=1))  # compiles kernels on first use
-        walls = []
+        walls, probes = [], []
         for _ in range(repeats):
+            probes.append(probe.measure_ns())
             env.reset(mesh, 0, ResetOptions(perfect=True, settle_steps=0))
             steps_before, start = env.simulated_steps, time.perf_counter()
             frames = half_fold(env)
@@ -118,6 +157,7 @@ def bench_sim(vertex_targets: tuple[int, ...] = (2000, 4000, 8000), self_collisi
             "wall_s": wall,
             "real_time_factor": frames[-1].time_s / wall,
             "target_substeps_per_second_at_4k": 1000,
+            "host_probe_ns_runs": probes,
             "machine": {"cpu_count": os.cpu_count(), "backend": config.backend},
         })  # fmt: skip
     return results

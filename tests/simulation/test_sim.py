@@ -441,6 +441,8 @@ def test_the_sim_benchmark_reports_the_fastest_of_its_identical_runs():
     assert result["substeps_per_second"] == max(runs)
     assert result["ms_per_substep"] == pytest.approx(1e3 / max(runs))
     assert 300 < result["vertices"] < 600
+    probes = result["host_probe_ns_runs"]  # the host's speed before each run: a sweep takes 1-100 ns an iteration
+    assert len(probes) == 2 and all(0.1 < ns < 100 for ns in probes)
 
 
 def test_a_settled_garment_sleeps_until_a_gripper_grasps_it():
