@@ -76,7 +76,7 @@ def bench_meshes(per_template: int = 40, edge_length_m: float = MeshConfig.edge_
 class _HostProbe:
     """The host's speed now: the time per iteration (ns) of a fixed serial Taichi loop, a cache-resident
     gather-scatter sweep like the solver's constraint sweep (about 25 ms). On a shared machine a simulation's
-    speed moves with the neighbours' load (on the project's VM the probe ran at 3.5-6.3 ns within an hour, and
+    speed moves with the neighbours' load (on the project's VM the probe ran at 3.5-6.3 ns within two hours, and
     4K half folds at 709-1,144 substeps/s), so a probe well above the machine's usual figure says a run was timed
     on a busy host. It samples only its own moment: a busy second during a run can pass unseen. Taichi must be
     started first."""
