@@ -6,6 +6,7 @@ import os
 import platform
 import tempfile
 import time
+import timeit
 from pathlib import Path
 
 import numpy as np
@@ -102,13 +103,8 @@ class _HostProbe:
 
     def measure_ns(self, repeats: int = 3) -> float:
         """The fastest of ``repeats`` sweeps, in ns per iteration."""
-        best = np.inf
-        for _ in range(repeats):
-            start = time.perf_counter()
-            self._sweep()
-            self._sync()
-            best = min(best, time.perf_counter() - start)
-        return 1e9 * best / self.iterations
+        seconds = timeit.repeat(lambda: (self._sweep(), self._sync()), repeat=repeats, number=1)
+        return 1e9 * min(seconds) / self.iterations
 
 
 def bench_sim(vertex_targets: tuple[int, ...] = (2000, 4000, 8000), self_collision: bool = True,
@@ -120,7 +116,7 @@ def bench_sim(vertex_targets: tuple[int, ...] = (2000, 4000, 8000), self_collisi
     run's, as ``timeit`` reports, because on a shared machine the slower runs measure the neighbours' load (the
     runs' rates are listed too). Substeps are those the solver ran: steps the garment slept through (see
     ``ClothEnv.asleep``) count towards the real-time factor only. ``host_probe_ns_runs`` is the host's speed just
-    before each run (see :class:`_HostProbe`): where it is slow, so is the run."""
+    before each run (see :class:`_HostProbe`): one well above the machine's usual figure marks a busy host."""
     from stages.simulation.env import ClothEnv, ResetOptions, SimConfig
     from stages.simulation.scripted import half_fold
 

@@ -260,6 +260,12 @@ def _searched_pairs(env: ClothEnv, x: np.ndarray, v: np.ndarray | None = None) -
     return {(i, int(faces[i, k])) for i in range(n) for k in range(counts[i])}
 
 
+def _away_from(pairs: set[tuple[int, int]], far: int, faces: np.ndarray) -> set[tuple[int, int]]:
+    """The pairs of neither vertex ``far`` nor a face it is a corner of."""
+    touching = {f for f, face in enumerate(faces) if far in face}
+    return {p for p in pairs if p[0] != far and p[1] not in touching}
+
+
 def test_a_far_flung_vertex_coarsens_the_collision_grid_without_losing_pairs(env):
     """One vertex thrown 80 m away (a blown-up step) makes the grid's cells metres wide so that it fits its
     capacity; every pair away from that vertex is still found, and a non-finite vertex does not break the search."""
@@ -268,13 +274,11 @@ def test_a_far_flung_vertex_coarsens_the_collision_grid_without_losing_pairs(env
     reference = _searched_pairs(env, x)
     assert len(reference) > 0.3 * len(x), "the two layers of a flat shirt are candidates of each other"
     far = int(np.argmax(x[:, 0]))
-    touching = {f for f, face in enumerate(mesh.faces) if far in face}
     blown = x.copy()
     blown[far] = (80.0, -60.0, 40.0)
-    found = _searched_pairs(env, blown)
-    assert {p for p in reference if p[0] != far and p[1] not in touching} <= found
+    assert _away_from(reference, far, mesh.faces) <= _searched_pairs(env, blown)
     blown[far] = np.nan
-    assert {p for p in reference if p[0] != far and p[1] not in touching} <= _searched_pairs(env, blown)
+    assert _away_from(reference, far, mesh.faces) <= _searched_pairs(env, blown)
 
 
 def test_moving_vertices_are_found_by_every_face_their_path_boxes_overlap(env):
@@ -288,11 +292,10 @@ def test_moving_vertices_are_found_by_every_face_their_path_boxes_overlap(env):
     moving = rng.random(len(x)) < 0.3  # a third of the cloth sweeps up to 15 mm in any direction, the rest is still
     v[moving] = rng.uniform(-0.3, 0.3, (moving.sum(), 3))
     far = int(np.argmax(x[:, 0]))
-    touching = {f for f, face in enumerate(mesh.faces) if far in face}
-    fine = {p for p in _searched_pairs(env, x, v) if p[0] != far and p[1] not in touching}
+    fine = _away_from(_searched_pairs(env, x, v), far, mesh.faces)
     blown = x.copy()
     blown[far] = (80.0, -60.0, 40.0)
-    coarse = {p for p in _searched_pairs(env, blown, v) if p[0] != far and p[1] not in touching}
+    coarse = _away_from(_searched_pairs(env, blown, v), far, mesh.faces)
     assert len({p for p in fine if moving[p[0]]}) > 0.1 * moving.sum(), "moving vertices have candidates"
     assert fine == coarse
 
