@@ -27,6 +27,7 @@ from fsspec import AbstractFileSystem
 from fsspec.implementations.local import LocalFileSystem
 
 from schemas.manifests import SCHEMA_VERSION
+from storage.atomic import atomic_path
 
 _PART_GLOB = re.compile(r"^part-.*\.parquet$")
 _PART_TIME = re.compile(r"^part-(\d{8}T\d{12}Z)-[0-9a-f]{8}\.parquet$")
@@ -165,18 +166,14 @@ class Manifest:
         self.fs.makedirs(self.path, exist_ok=True)
         tmp = f"{self.path}/.tmp-{uuid.uuid4().hex}.parquet"
         final = f"{self.path}/{part_name}"
+        if self._local:
+            with atomic_path(final, tmp=tmp) as staged, open(staged, "wb") as fh:
+                pq.write_table(table, fh)
+            return final
         try:
-            if self._local:
-                with open(tmp, "wb") as fh:
-                    pq.write_table(table, fh)
-                    fh.flush()
-                    os.fsync(fh.fileno())
-                os.replace(tmp, final)
-                fsync_path(self.path)
-            else:
-                with self.fs.open(tmp, "wb") as fh:
-                    pq.write_table(table, fh)
-                self.fs.mv(tmp, final)
+            with self.fs.open(tmp, "wb") as fh:
+                pq.write_table(table, fh)
+            self.fs.mv(tmp, final)
         except BaseException:
             try:
                 self.fs.rm(tmp)
@@ -313,20 +310,3 @@ def _dedupe_first(table: pa.Table) -> pa.Table:
     firsts = indexed.group_by("id", use_threads=False).aggregate([(_ROW_INDEX, "min")])
     keep = pc.sort_indices(firsts.column(f"{_ROW_INDEX}_min"))
     return table.take(pc.take(firsts.column(f"{_ROW_INDEX}_min"), keep))
-
-
-def fsync_path(path: str) -> None:
-    """fsync a local file or directory (a directory sync persists renames in it).
-
-    Silently does nothing where the platform refuses, e.g. directories on Windows.
-    """
-    try:
-        fd = os.open(path, os.O_RDONLY)
-    except OSError:
-        return
-    try:
-        os.fsync(fd)
-    except OSError:
-        pass
-    finally:
-        os.close(fd)

@@ -11,7 +11,6 @@ nondeterministic producers without affecting addressing.
 
 from __future__ import annotations
 
-import errno
 import hashlib
 import json
 import math
@@ -30,7 +29,8 @@ from fsspec import AbstractFileSystem
 from fsspec.implementations.local import LocalFileSystem
 
 from schemas.manifests import MANIFEST_SCHEMAS
-from storage.manifest import Manifest, fsync_path
+from storage.atomic import staged_folder
+from storage.manifest import Manifest
 
 _ID_HEX_CHARS = 16
 _CHUNK = 1 << 20
@@ -194,24 +194,8 @@ class ArtifactStore:
     @contextmanager
     def _write_local(self, kind: str, artifact_id: str) -> Iterator[pathlib.Path]:
         """Stage inside the kind directory so the commit is one atomic rename."""
-        final = self.artifact_path(kind, artifact_id)
-        parent = os.path.dirname(final)
-        os.makedirs(parent, exist_ok=True)
-        tmp = tempfile.mkdtemp(prefix=".tmp-", dir=parent)
-        try:
-            yield pathlib.Path(tmp)
-            _fsync_tree(tmp)
-            if not os.path.exists(final):
-                try:
-                    os.rename(tmp, final)
-                except OSError as exc:
-                    # lost a race with a writer of the same id: keep theirs
-                    if exc.errno not in (errno.EEXIST, errno.ENOTEMPTY) or not os.path.isdir(final):
-                        raise
-                else:
-                    fsync_path(parent)
-        finally:
-            shutil.rmtree(tmp, ignore_errors=True)
+        with staged_folder(self.artifact_path(kind, artifact_id)) as tmp:
+            yield tmp
 
     @contextmanager
     def _write_remote(self, kind: str, artifact_id: str) -> Iterator[pathlib.Path]:
@@ -275,11 +259,3 @@ class ArtifactStore:
         elif "://" in path:
             return None
         return pathlib.Path(os.path.abspath(path))
-
-
-def _fsync_tree(root: str) -> None:
-    """Flush every file and directory under ``root`` before it is renamed in."""
-    for dirpath, _dirnames, filenames in os.walk(root):
-        for name in filenames:
-            fsync_path(os.path.join(dirpath, name))
-        fsync_path(dirpath)

@@ -33,7 +33,6 @@ import re
 import shutil
 import tempfile
 import time
-import uuid
 from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -43,7 +42,7 @@ import numpy as np
 import pyarrow as pa
 import pyarrow.parquet as pq
 
-from storage.manifest import fsync_path
+from storage.atomic import atomic_path, is_temporary
 
 from .video import ENCODERS, PIX_FMT, check_codec, check_frames, encode_video
 
@@ -63,7 +62,6 @@ NUMERIC_DTYPES = frozenset(
 VIDEO_NAMES = ["height", "width", "channels"]
 STAT_KEYS = ("min", "max", "mean", "std", "count")
 STAGING_DIR = ".staging"
-TMP_SUFFIX = ".tmp"
 EPISODE_FILE = re.compile(r"^episode_(\d{6})\.(parquet|mp4)$")
 
 Features = dict[str, dict[str, Any]]
@@ -555,19 +553,8 @@ class LeRobotWriter:
     def _place(self, path: Path, produce: Callable[[Path], object]) -> None:
         """Make ``path`` atomically: ``produce(tmp)`` writes a hidden temporary file beside it, which is fsynced
         and renamed over ``path`` (the folder is fsynced too, to keep the rename)."""
-        path.parent.mkdir(parents=True, exist_ok=True)
-        tmp = _tmp_name(path)
-        try:
+        with atomic_path(path, fsync=self._fsync) as tmp:
             produce(tmp)
-            self._sync(tmp)
-            os.replace(tmp, path)
-        finally:
-            tmp.unlink(missing_ok=True)
-        self._sync(path.parent)
-
-    def _sync(self, path: Path) -> None:
-        if self._fsync:
-            fsync_path(str(path))
 
     # -- opening and recovery
 
@@ -647,14 +634,6 @@ class LeRobotWriter:
         if not path.exists() or path.stat().st_size != kept:
             self._write_atomic(path, b"".join(line + b"\n" for line in lines[:count]))
         return records
-
-
-def _tmp_name(path: Path) -> Path:
-    return path.with_name(f".{path.name}.{uuid.uuid4().hex[:8]}{TMP_SUFFIX}")
-
-
-def is_temporary(path: Path) -> bool:
-    return path.name.startswith(".") and path.name.endswith(TMP_SUFFIX)
 
 
 def _files_under(root: Path, folders: Iterable[str]) -> list[Path]:
