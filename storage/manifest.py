@@ -16,7 +16,9 @@ import posixpath
 import re
 import uuid
 from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
 from datetime import datetime, timedelta, timezone
+from itertools import accumulate
 from typing import Any
 
 import pandas as pd
@@ -195,7 +197,13 @@ class Manifest:
         return sorted(parts, key=posixpath.basename)
 
     def read(self, filters: Mapping[str, Any] | None = None) -> pa.Table:
-        """All current rows (first-written per id), optionally equality-filtered.
+        """All current rows (first-written per id), optionally filtered, in the order written.
+
+        ``filters`` maps a column to a value (rows equal to it), to None (rows where it is null) or to a list,
+        tuple or set of values (rows equal to any of them; ``[]`` matches nothing); every entry must hold. Each
+        part is filtered in Arrow as it is read, so a selective read of a large manifest keeps only its matches
+        and the id column in memory. The result is that of filtering the deduplicated rows: a later duplicate of
+        an id never stands in for a first-written row that does not match.
 
         A compaction may delete a part between listing and reading it.  The
         read then lists again and reads only the parts it has not read yet:
@@ -204,12 +212,14 @@ class Manifest:
         decrease.  Parts already read are kept, which is harmless because
         content is immutable and duplicates are dropped.
         """
-        done: dict[str, pa.Table] = {}
+        condition = self._condition(filters) if filters else None
+        done: dict[str, pa.Table | _Matches] = {}
         for _ in range(_MAX_LISTINGS):
             try:
                 for part in self.parts():
                     if part not in done:
-                        done[part] = self._read_part(part)
+                        table = self._read_part(part)
+                        done[part] = table if condition is None else _Matches.of(table, condition)
                 break
             except FileNotFoundError:
                 continue
@@ -218,8 +228,8 @@ class Manifest:
                 f"manifest {self.name!r}: parts kept vanishing during "
                 f"{_MAX_LISTINGS} listings of {self.path}; is compaction running in a loop?"
             )
-        table = self._combine([done[p] for p in sorted(done, key=posixpath.basename)])
-        return self._filter(table, filters) if filters else table
+        ordered = [done[p] for p in sorted(done, key=posixpath.basename)]
+        return self._combine(ordered) if condition is None else self._combine_matches(ordered)
 
     def _read_parts(self, parts: Sequence[str]) -> pa.Table:
         return self._combine([self._read_part(p) for p in parts])
@@ -228,6 +238,18 @@ class Manifest:
         if not tables:
             return self.schema.empty_table()
         return _dedupe_first(pa.concat_tables(tables))
+
+    def _combine_matches(self, parts: Sequence[_Matches]) -> pa.Table:
+        """The matching rows of ``parts`` (in order) that are the first-written row of their id."""
+        if not parts:
+            return self.schema.empty_table()
+        rows = pa.concat_tables([p.rows for p in parts])
+        ids = pa.chunked_array([chunk for p in parts for chunk in p.ids.chunks], type=pa.string())
+        if rows.num_rows == 0 or pc.count_distinct(ids).as_py() == len(ids):
+            return rows
+        offsets = accumulate((len(p.ids) for p in parts[:-1]), initial=0)
+        positions = pa.chunked_array([pc.add(p.positions, o) for p, o in zip(parts, offsets)], type=pa.int64())
+        return rows.filter(pc.is_in(positions, value_set=_first_positions(ids)))
 
     def _read_part(self, part: str) -> pa.Table:
         """Read one part aligned to the schema; FileNotFoundError passes through."""
@@ -243,24 +265,26 @@ class Manifest:
             raise ManifestError(f"manifest {self.name!r}: cannot read part file {part}: {exc}") from exc
         return align_to_schema(raw, self.schema, part)
 
-    def _filter(self, table: pa.Table, filters: Mapping[str, Any]) -> pa.Table:
-        mask = None
+    def _condition(self, filters: Mapping[str, Any]) -> pc.Expression:
+        """``filters`` (see ``read``) as one Arrow expression, each value checked against its column's type."""
+        condition = None
         for column, value in filters.items():
             if column not in self.schema.names:
                 raise ManifestError(f"manifest {self.name!r}: cannot filter on unknown column {column!r}")
-            if value is None:
-                cond = pc.is_null(table.column(column))
-            else:
-                field_type = self.schema.field(column).type
-                try:
-                    scalar = pa.scalar(value, type=field_type)
-                except (pa.ArrowInvalid, pa.ArrowTypeError, TypeError) as exc:
-                    raise ManifestError(
-                        f"manifest {self.name!r}: filter value {value!r} for column {column!r} is not {field_type}"
-                    ) from exc
-                cond = pc.fill_null(pc.equal(table.column(column), scalar), False)
-            mask = cond if mask is None else pc.and_(mask, cond)
-        return table.filter(mask) if mask is not None else table
+            field_type = self.schema.field(column).type
+            try:
+                if value is None:
+                    cond = pc.field(column).is_null()
+                elif isinstance(value, (list, tuple, set, frozenset)):
+                    cond = pc.field(column).isin(pa.array(list(value), type=field_type))
+                else:
+                    cond = pc.field(column) == pa.scalar(value, type=field_type)
+            except (pa.ArrowInvalid, pa.ArrowTypeError, TypeError, OverflowError) as exc:
+                raise ManifestError(
+                    f"manifest {self.name!r}: filter value {value!r} for column {column!r} is not {field_type}"
+                ) from exc
+            condition = cond if condition is None else condition & cond
+        return condition
 
     def to_pandas(self, filters: Mapping[str, Any] | None = None) -> pd.DataFrame:
         """``read(filters)`` as a DataFrame."""
@@ -306,7 +330,27 @@ def _dedupe_first(table: pa.Table) -> pa.Table:
     """Keep the first row of each id, preserving the original row order."""
     if table.num_rows == 0 or pc.count_distinct(table.column("id")).as_py() == table.num_rows:
         return table
-    indexed = table.select(["id"]).append_column(_ROW_INDEX, pa.array(range(table.num_rows), type=pa.int64()))
-    firsts = indexed.group_by("id", use_threads=False).aggregate([(_ROW_INDEX, "min")])
-    keep = pc.sort_indices(firsts.column(f"{_ROW_INDEX}_min"))
-    return table.take(pc.take(firsts.column(f"{_ROW_INDEX}_min"), keep))
+    firsts = _first_positions(table.column("id"))
+    return table.take(pc.take(firsts, pc.sort_indices(firsts)))
+
+
+def _first_positions(ids: pa.ChunkedArray) -> pa.Array:
+    """The position of each distinct id's first occurrence in ``ids`` (in no particular order)."""
+    indexed = pa.table({"id": ids, _ROW_INDEX: pa.array(range(len(ids)), type=pa.int64())})
+    return indexed.group_by("id", use_threads=False).aggregate([(_ROW_INDEX, "min")]).column(f"{_ROW_INDEX}_min")
+
+
+@dataclass(frozen=True)
+class _Matches:
+    """One part read with a filter: its matching rows, their positions in the part, and every id in the part
+    (which the read needs to tell first-written rows from later duplicates)."""
+
+    rows: pa.Table
+    positions: pa.ChunkedArray
+    ids: pa.ChunkedArray
+
+    @classmethod
+    def of(cls, table: pa.Table, condition: pc.Expression) -> _Matches:
+        numbered = table.append_column(_ROW_INDEX, pa.array(range(table.num_rows), type=pa.int64()))
+        matched = numbered.filter(condition)
+        return cls(matched.drop_columns([_ROW_INDEX]), matched.column(_ROW_INDEX), table.column("id"))

@@ -199,6 +199,41 @@ def test_filters(manifest: Manifest) -> None:
     assert list(manifest.to_pandas({"id": "t-2"})["partition"]) == ["dress"]
     with pytest.raises(ManifestError, match="unknown column 'nope'"):
         manifest.read({"nope": 1})
+    with pytest.raises(ManifestError, match="filter value 'three' for column 'seed' is not int64"):
+        manifest.read({"seed": "three"})
+
+
+def test_membership_filters(manifest: Manifest) -> None:
+    manifest.append([_row("t-1"), _row("t-2", partition="dress")])
+    manifest.append([_row("t-3", partition=None), _row("t-4", seed=4)])
+
+    def ids(filters: dict) -> list[str]:
+        return manifest.read(filters).column("id").to_pylist()
+
+    assert ids({"id": ["t-4", "t-1", "t-9"]}) == ["t-1", "t-4"]  # the manifest's order, not the list's
+    assert ids({"id": {"t-2", "t-3"}, "partition": ("dress",)}) == ["t-2"]
+    assert ids({"partition": ["dress", None]}) == ["t-2", "t-3"]
+    assert ids({"id": []}) == []
+    assert manifest.read({"id": []}).schema.equals(TEMPLATES_SCHEMA, check_metadata=True)
+    with pytest.raises(ManifestError, match="for column 'seed' is not int64"):
+        manifest.read({"seed": [3, "four"]})
+
+
+def test_filters_apply_to_the_first_written_row_of_each_id(manifest: Manifest) -> None:
+    """A later duplicate that matches never stands in for a first row that does not (filtering deduplicated rows)."""
+    manifest.append([_row("t-1", run_id="first"), _row("t-2", run_id="first")])
+    manifest.append([_row("t-1", run_id="retry"), _row("t-3", run_id="retry")])
+    manifest.append([_row("t-2", run_id="retry")])
+    for filters in ({"run_id": "retry"}, {"run_id": ["retry"]}, {"run_id": "first"}, {"id": ["t-1", "t-3"]}, {}):
+        deduped = manifest.read()
+        if filters:
+            mask = [all(row[k] in (v if isinstance(v, list) else [v]) for k, v in filters.items())
+                    for row in deduped.to_pylist()]  # fmt: skip
+            deduped = deduped.filter(pa.array(mask))
+        assert manifest.read(filters).equals(deduped), filters
+    assert manifest.read({"run_id": "retry"}).column("id").to_pylist() == ["t-3"]
+    manifest.compact()
+    assert manifest.read({"run_id": "first"}).column("id").to_pylist() == ["t-1", "t-2"]
 
 
 def test_reads_survive_concurrent_compaction(manifest: Manifest) -> None:
