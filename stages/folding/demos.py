@@ -24,7 +24,7 @@ from stages.datasets import EpisodeFormat, LeRobotWriter, PreparedEpisode
 from stages.garments.io import load_garment
 from stages.rendering import GripperPose, Renderer, Scene, rasterize_in_calling_thread
 from stages.robot import JOINT_NAMES, BimanualIK
-from stages.simulation.action import ACTION_DIM
+from stages.simulation.action import ACTION_DIM, AXIS_NAMES, GRIPPERS, STATE_DIM, parse_action
 from stages.simulation.env import ResetOptions
 from stages.texturing.export import load_texture
 from storage import ArtifactStore, artifact_id, canonical_json, content_hash
@@ -40,15 +40,14 @@ DEMOS_CODE_VERSION = "demos-3"
 VIDEO_KEY = "observation.images.head"
 ROBOT_TYPE = "foldnet_bimanual_ur10e"
 FPS = round(1.0 / DEMO_SIM.control_dt_s)
-_AXES = ["left_x", "left_y", "left_z", "left_grip", "right_x", "right_y", "right_z", "right_grip"]
 
 
 def dataset_features(width_px: int, height_px: int) -> dict:
     """The dataset's columns: LeRobot's (state, action, head video) and ours (weight, stage, mode, garment,
     joint angles)."""
     return {
-        "observation.state": {"dtype": "float32", "shape": [ACTION_DIM], "names": _AXES},
-        "action": {"dtype": "float32", "shape": [ACTION_DIM], "names": _AXES},
+        "observation.state": {"dtype": "float32", "shape": [STATE_DIM], "names": list(AXIS_NAMES)},
+        "action": {"dtype": "float32", "shape": [ACTION_DIM], "names": list(AXIS_NAMES)},
         VIDEO_KEY: {"dtype": "video", "shape": [height_px, width_px, 3], "names": ["height", "width", "channels"]},
         "weight": {"dtype": "float32", "shape": [1], "names": None},
         "stage": {"dtype": "int64", "shape": [1], "names": None},
@@ -132,7 +131,7 @@ def demo_worker(task: EpisodeTask) -> EpisodeOutcome:
     frames: list[tuple[np.ndarray, list[GripperPose]]] = []
 
     def keep(obs) -> None:
-        grippers = [GripperPose(tuple(obs.grippers[g].position), obs.grippers[g].closed) for g in ("left", "right")]
+        grippers = [GripperPose(tuple(obs.grippers[g].position), obs.grippers[g].closed) for g in GRIPPERS]
         frames.append((obs.vertices.astype(np.float32), grippers))
 
     episode = run_episode(ctx.env, garment, task.seed, cfg.episode_config(), on_step=keep)
@@ -161,10 +160,11 @@ def _joint_angles(ik: BimanualIK, states: np.ndarray) -> tuple[np.ndarray, int]:
     """Joint angles (JOINT_NAMES order) that put the tips where the states say, warm-started step to step."""
     out = np.zeros((len(states), len(JOINT_NAMES)), np.float32)
     previous, unreached = None, 0
-    for t, s in enumerate(states):
-        result = ik.solve(s[0:3], s[4:7], q_init=previous)
+    for t, state in enumerate(states):
+        tips = parse_action(state)  # a state reads as an action: gripper -> (tip xyz, closed)
+        result = ik.solve(tips["left"][0], tips["right"][0], q_init=previous)
         unreached += not result.ok
-        out[t] = ik.robot.joint_angles(result.arm_q, bool(s[3] > 0.5), bool(s[7] > 0.5))
+        out[t] = ik.robot.joint_angles(result.arm_q, tips["left"][1], tips["right"][1])
         previous = result
     return out, unreached
 

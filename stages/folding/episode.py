@@ -16,24 +16,19 @@ from typing import Callable, Literal
 import numpy as np
 
 from stages.garments.mesh import GarmentMesh
-from stages.simulation.action import ACTION_DIM, GRIPPERS, make_action
-from stages.simulation.env import ClothEnv, Observation, ResetOptions, SimConfig
+from stages.simulation.action import ACTION_DIM, GRIPPERS, POSITION_DIMS, STATE_DIM, Z_DIMS, make_action, state_of
+from stages.simulation.env import ClothEnv, Observation, ResetOptions
 
 from .expert import FoldingExpert, NoiseConfig, miss_offsets, waypoint_action
 from .metric import FoldMetricConfig, aligned_distance
 from .monitor import GraspMonitor, MonitorConfig
 from .plans import PARK_M, MotionConfig, assign_grippers
+from .simulator import DEMO_SIM as DEMO_SIM  # re-exported: the settings episodes are run with
 
 Mode = Literal["perfect", "noised"]
 CORRECT, BAD, UNNOTICED, RECOVERY, RESUMED = 1, 2, 3, 4, 5
 STAGE_NAMES = {CORRECT: "correct", BAD: "bad_before_failed_close", UNNOTICED: "until_failure_observed",
                RECOVERY: "expert_recovery", RESUMED: "resumed"}  # fmt: skip
-STATE_DIM = 8  # [l_xyz, l_closed, r_xyz, r_closed], the action's layout
-#: The simulator settings demonstrations run with: 5 Hz control (80 substeps of 2.5 ms), so a fold takes about as
-#: many actions as the paper's (~120: 61-126 on average by template; at 10 Hz t-shirts and trousers took 172-236,
-#: and trousers ran into the 300-step cut-off), with collision searches as frequent per simulated second as by
-#: default.
-DEMO_SIM = SimConfig(control_dt_s=0.2, substeps=80, collision_detections=16)
 #: A vertex further than this from the table centre (or not finite) means the simulation blew up (metres)
 DIVERGED_M = 5.0
 
@@ -71,8 +66,8 @@ class Episode:
     mode: str
     seed: int
     flipped: bool
-    states: np.ndarray  # (T, 8) float32: gripper tips xyz and closed flags, in the action layout
-    actions: np.ndarray  # (T, 8) float32: what was executed
+    states: np.ndarray  # (T, STATE_DIM) float32: gripper tips xyz and closed flags (see action.state_of)
+    actions: np.ndarray  # (T, ACTION_DIM) float32: what was executed
     stages: np.ndarray  # (T,) int64, 1..5
     weights: np.ndarray  # (T,) float32: 0 for stage 2, else 1
     final_vertices: np.ndarray  # (V, 3) after settling
@@ -84,14 +79,6 @@ class Episode:
     @property
     def length(self) -> int:
         return len(self.actions)
-
-
-def observed_state(obs: Observation) -> np.ndarray:
-    state = np.zeros(STATE_DIM, dtype=np.float32)
-    for i, g in enumerate(GRIPPERS):
-        state[4 * i : 4 * i + 3] = obs.grippers[g].position
-        state[4 * i + 3] = float(obs.grippers[g].closed)
-    return state
 
 
 def run_episode(
@@ -120,7 +107,7 @@ def run_episode(
     def execute(action: np.ndarray, stage: int) -> Observation:
         if on_step is not None:
             on_step(obs)
-        states.append(observed_state(obs))
+        states.append(state_of(obs.grippers))
         actions.append(action.astype(np.float32))
         stages.append(stage)
         return env.step(action)
@@ -142,8 +129,8 @@ def run_episode(
         waypoint = expert.next_waypoint()
         action = waypoint_action(waypoint)
         if noised and not recovering:
-            action[[0, 1, 2, 4, 5, 6]] += rng.normal(0.0, config.noise.jitter_m, 6)
-            action[[2, 6]] = np.maximum(action[[2, 6]], 0.0)
+            action[POSITION_DIMS] += rng.normal(0.0, config.noise.jitter_m, POSITION_DIMS.size)
+            action[Z_DIMS] = np.maximum(action[Z_DIMS], 0.0)
         obs = execute(action, RECOVERY if recovering else mode_stage)
         if waypoint.phase == "close":
             close_step = len(actions) - 1
@@ -183,10 +170,9 @@ def run_episode(
 def _release(execute, obs: Observation, motion: MotionConfig) -> Observation:
     """Open both grippers where they are and rise: the start of a recovery."""
     tips = {g: obs.grippers[g].position.copy() for g in GRIPPERS}
-    action = np.zeros(ACTION_DIM)
-    action[0:3], action[4:7] = tips["left"], tips["right"]
+    action = make_action(tips["left"], False, tips["right"], False)
     obs = execute(action.copy(), RECOVERY)
-    action[[2, 6]] += motion.approach_m
+    action[Z_DIMS] += motion.approach_m
     return execute(action, RECOVERY)
 
 

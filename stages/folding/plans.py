@@ -22,6 +22,8 @@ from stages.garments.mesh import GarmentMesh
 from stages.simulation.action import GRIPPERS
 from stages.simulation.grippers import HOME_M
 
+from .simulator import DEMO_REACH_M
+
 Gripper = Literal["left", "right"]
 PARK_M = np.array(HOME_M)
 MIDPOINT = "|"  # "a|b" names the point halfway between keypoints a and b (e.g. the middle of a cuff)
@@ -225,7 +227,7 @@ def strategy_for(category: str, strategy: str | None = None) -> tuple[str, tuple
 class MotionConfig:
     """Sizes of the scripted motions. Lengths in metres; lift heights scale with the carry distance."""
 
-    step_m: float = 0.1  # gripper travel per control step: DEMO_SIM's speed cap, 0.5 m/s x 0.2 s
+    step_m: float = DEMO_REACH_M  # gripper travel per control step: DEMO_SIM's reach (speed cap x control step)
     fold_step_m: float = 0.05  # ...while a fold comes down from its top (half speed: a fast landing throws the
     # cloth past its place)
     approach_m: float = 0.05  # height above a grasp point from which the gripper descends
