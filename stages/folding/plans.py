@@ -25,6 +25,7 @@ from stages.simulation.grippers import HOME_M
 from .simulator import DEMO_REACH_M
 
 Gripper = Literal["left", "right"]
+Phase = Literal["approach", "close", "carry", "release", "retreat"]  # the parts of a move
 PARK_M = np.array(HOME_M)
 MIDPOINT = "|"  # "a|b" names the point halfway between keypoints a and b (e.g. the middle of a cuff)
 
@@ -257,7 +258,7 @@ class Waypoint:
 
     positions: Mapping[str, np.ndarray]
     closed: Mapping[str, bool]
-    phase: Literal["approach", "close", "carry", "release", "retreat"]
+    phase: Phase
 
 
 @dataclass(frozen=True)
@@ -408,35 +409,61 @@ def plan_move(
         pick, place = {g: pick[g] for g in keep}, {g: place[g] for g in keep}
     active = list(assignment)
     plan = PlannedMove(move, assignment, pick, place)
-    here = {g: np.asarray(grippers_m[g], float).copy() for g in GRIPPERS}
-    closed = {g: False for g in GRIPPERS}
-
-    def go(targets: Mapping[str, np.ndarray], phase: str, step_m: float = motion.step_m) -> None:
-        paths = {g: _line(here[g], targets[g], step_m) for g in targets}
-        n = max(len(p) for p in paths.values())
-        for i in range(n):
-            for g, path in paths.items():
-                here[g] = path[min(i, len(path) - 1)]
-            plan.waypoints.append(Waypoint({g: here[g].copy() for g in GRIPPERS}, dict(closed), phase))
-
+    build = _Builder(plan, motion, {g: np.asarray(grippers_m[g], float).copy() for g in GRIPPERS})
     up = np.array([0.0, 0.0, motion.approach_m])
     idle = {g: PARK_M for g in GRIPPERS if g not in assignment}
-    go({**{g: pick[g] + up for g in active}, **idle}, "approach")
-    go({g: pick[g] for g in active}, "approach")
-    for g in active:
-        closed[g] = True
-    plan.waypoints.append(Waypoint({g: here[g].copy() for g in GRIPPERS}, dict(closed), "close"))
+    build.go({**{g: pick[g] + up for g in active}, **idle}, "approach")
+    build.go({g: pick[g] for g in active}, "approach")
+    build.grip(True, "close")
     if move.hang:
-        _hang(plan, here, closed, active, pick, place, motion, layout)
+        _hang(build, layout)
     elif move.drag:
-        _drag(plan, here, closed, active, pick, place, motion)
+        _drag(build)
     else:
-        _arc(plan, here, closed, active, pick, place, motion)
-    for g in active:
-        closed[g] = False
-    plan.waypoints.append(Waypoint({g: here[g].copy() for g in GRIPPERS}, dict(closed), "release"))
-    go({g: place[g] + (0, 0, motion.retreat_m) for g in active}, "retreat")
+        _arc(build)
+    build.grip(False, "release")
+    build.go({g: place[g] + (0, 0, motion.retreat_m) for g in active}, "retreat")
     return plan
+
+
+@dataclass
+class _Builder:
+    """A move's waypoints as they are planned, one per control step: where each gripper is now and whether it is
+    closed; ``plan`` holds the move's grippers, picks and places and receives the waypoints."""
+
+    plan: PlannedMove
+    motion: MotionConfig
+    here: dict[str, np.ndarray]
+    closed: dict[str, bool] = field(default_factory=lambda: {g: False for g in GRIPPERS})
+
+    @property
+    def active(self) -> list[str]:
+        """The grippers the move uses."""
+        return list(self.plan.assignment)
+
+    def hold(self, phase: Phase) -> None:
+        """A waypoint where the grippers are now."""
+        self.plan.waypoints.append(Waypoint({g: self.here[g].copy() for g in GRIPPERS}, dict(self.closed), phase))
+
+    def grip(self, closed: bool, phase: Phase) -> None:
+        """Close (or open) the active grippers where they are."""
+        for g in self.active:
+            self.closed[g] = closed
+        self.hold(phase)
+
+    def go(self, targets: Mapping[str, np.ndarray], phase: Phase) -> None:
+        """Straight lines to ``targets`` (gripper -> xyz) at ``step_m`` per step, all grippers starting together."""
+        paths = {g: _line(self.here[g], targets[g], self.motion.step_m) for g in targets}
+        for i in range(max(len(p) for p in paths.values())):
+            for g, path in paths.items():
+                self.here[g] = path[min(i, len(path) - 1)]
+            self.hold(phase)
+
+    def follow(self, paths: Mapping[str, np.ndarray], step_m: float) -> None:
+        """Carry waypoints along dense simultaneous paths (gripper -> (N, 3)), resampled by arc length."""
+        for point in _by_arc_length(paths, step_m):
+            self.here.update(point)
+            self.hold("carry")
 
 
 def _by_arc_length(paths: dict[str, np.ndarray], step_m: float) -> list[dict[str, np.ndarray]]:
@@ -459,12 +486,13 @@ def _by_arc_length(paths: dict[str, np.ndarray], step_m: float) -> list[dict[str
 _DENSE = 400  # samples of a carry path before resampling by arc length
 
 
-def _arc(plan, here, closed, active, pick, place, motion: MotionConfig) -> None:
+def _arc(build: _Builder) -> None:
     """Carry a fold along a cubic Bezier that rises straight up from the pick and comes down onto the place at a
     shallow angle from behind it, the way a towel is laid: the cloth hanging below the grippers is laid down
     behind them instead of buckling under them (a steep landing rolled a trouser leg over outwards). The top
     of the arc is at the lift height, which follows the longest carry; from there down the carry runs at
     ``fold_step_m`` per step, as a fast landing throws the hanging cloth past its place."""
+    motion, active, pick, place = build.motion, build.active, build.plan.pick_m, build.plan.place_m
     distance = max(np.linalg.norm((place[g] - pick[g])[:2]) for g in active)
     u = np.linspace(0.0, 1.0, _DENSE)[:, None]
     bernstein = ((1 - u) ** 3, 3 * (1 - u) ** 2 * u, 3 * (1 - u) * u**2, u**3)
@@ -477,15 +505,8 @@ def _arc(plan, here, closed, active, pick, place, motion: MotionConfig) -> None:
                     place[g] - back + (0, 0, motion.lay_height_ratio * control_m), place[g])  # fmt: skip
         paths[g] = sum(b * c for b, c in zip(bernstein, controls))
     top = int(np.argmax(bump))
-    _carry(plan, here, closed, {g: p[: top + 1] for g, p in paths.items()}, motion.step_m)
-    _carry(plan, here, closed, {g: p[top:] for g, p in paths.items()}, motion.fold_step_m)
-
-
-def _carry(plan, here, closed, paths: dict[str, np.ndarray], step_m: float) -> None:
-    """Follow dense simultaneous paths (gripper -> (N, 3)), resampled by arc length, as carry waypoints."""
-    for point in _by_arc_length(paths, step_m):
-        here.update(point)
-        plan.waypoints.append(Waypoint({g: here[g].copy() for g in here}, dict(closed), "carry"))
+    build.follow({g: p[: top + 1] for g, p in paths.items()}, motion.step_m)
+    build.follow({g: p[top:] for g, p in paths.items()}, motion.fold_step_m)
 
 
 def _rigid_paths(active, pick, dst_xy: Mapping[str, np.ndarray], z_at) -> dict[str, np.ndarray]:
@@ -504,20 +525,21 @@ def _rigid_paths(active, pick, dst_xy: Mapping[str, np.ndarray], z_at) -> dict[s
     return paths
 
 
-def _drag(plan, here, closed, active, pick, place, motion: MotionConfig) -> None:
+def _drag(build: _Builder) -> None:
     """Carry the picked pair low over the table by an interpolated rigid motion, ending on the exact targets."""
+    motion, active, pick, place = build.motion, build.active, build.plan.pick_m, build.plan.place_m
 
     def z_at(g, u):
         return pick[g][2] + (place[g][2] - pick[g][2]) * u + motion.drag_lift_m * np.sin(np.pi * u)
 
-    paths = _rigid_paths(active, pick, {g: place[g][:2] for g in active}, z_at)
-    _carry(plan, here, closed, paths, motion.step_m)
+    build.follow(_rigid_paths(active, pick, {g: place[g][:2] for g in active}, z_at), motion.step_m)
 
 
-def _hang(plan, here, closed, active, pick, place, motion: MotionConfig, layout) -> None:
+def _hang(build: _Builder, layout: Mapping[str, np.ndarray]) -> None:
     """Lift the picked pair (held at their layout spacing) until the garment hangs free of the table, beyond
     its places by the garment's length, then lower it diagonally onto the places so that it lays down flat
     along the layout behind the grippers (twists and knots fall out while it hangs)."""
+    motion, active, pick, place = build.motion, build.active, build.plan.pick_m, build.plan.place_m
     ys = np.array([np.asarray(v, float)[1] for v in layout.values()])
     mean_y = float(np.mean([place[g][1] for g in active]))
     # the far side of the layout from the picks: the garment is laid down towards it
@@ -528,9 +550,8 @@ def _hang(plan, here, closed, active, pick, place, motion: MotionConfig, layout)
     def z_at(g, u):
         return pick[g][2] + (height - pick[g][2]) * min(1.0, 2.0 * u)  # rise first, then carry over
 
-    _carry(plan, here, closed, _rigid_paths(active, pick, {g: above[g][:2] for g in active}, z_at), motion.step_m)
+    build.follow(_rigid_paths(active, pick, {g: above[g][:2] for g in active}, z_at), motion.step_m)
     for _ in range(motion.hang_wait_steps):
-        plan.waypoints.append(Waypoint({g: here[g].copy() for g in here}, dict(closed), "carry"))
+        build.hold("carry")
     u = np.linspace(0.0, 1.0, _DENSE)[:, None]
-    down = {g: above[g] + (place[g] - above[g]) * u for g in active}
-    _carry(plan, here, closed, down, motion.step_m)
+    build.follow({g: above[g] + (place[g] - above[g]) * u for g in active}, motion.step_m)
