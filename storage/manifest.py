@@ -295,6 +295,18 @@ class Manifest:
         rows = self.read({"id": artifact_id}).to_pylist()
         return rows[0] if rows else None
 
+    def rows(self, ids: Sequence[str]) -> list[dict[str, Any]]:
+        """The rows of ``ids`` in that order (an id may repeat), read with an ``id`` filter.
+
+        KeyError names how many were never recorded, and one of them."""
+        if isinstance(ids, str):
+            raise TypeError("Manifest.rows: ids must be a sequence of ids, not a str")
+        found = {row["id"]: row for row in self.read({"id": list(ids)}).to_pylist()}
+        missing = [i for i in ids if i not in found]
+        if missing:
+            raise KeyError(f"manifest {self.name!r} lacks {len(missing)} of {len(ids)} id(s), e.g. {missing[0]}")
+        return [found[i] for i in ids]
+
     def ids(self) -> set[str]:
         """Ids of every recorded artifact."""
         return set(self.read().column("id").to_pylist())

@@ -219,6 +219,18 @@ def test_membership_filters(manifest: Manifest) -> None:
         manifest.read({"seed": [3, "four"]})
 
 
+def test_rows_by_id_in_the_order_asked(manifest: Manifest) -> None:
+    manifest.append([_row("t-1"), _row("t-2", partition="dress")])
+    manifest.append([_row("t-1", run_id="retry")])
+    rows = manifest.rows(["t-2", "t-1", "t-2"])
+    assert [(r["id"], r["run_id"]) for r in rows] == [("t-2", "run-1"), ("t-1", "run-1"), ("t-2", "run-1")]
+    assert manifest.rows([]) == []
+    with pytest.raises(KeyError, match="manifest 'templates' lacks 2 of 3 id\\(s\\), e.g. t-8"):
+        manifest.rows(["t-8", "t-1", "t-9"])
+    with pytest.raises(TypeError):
+        manifest.rows("t-1")
+
+
 def test_filters_apply_to_the_first_written_row_of_each_id(manifest: Manifest) -> None:
     """A later duplicate that matches never stands in for a first row that does not (filtering deduplicated rows)."""
     manifest.append([_row("t-1", run_id="first"), _row("t-2", run_id="first")])
