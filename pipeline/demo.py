@@ -11,9 +11,9 @@ import dagster as dg
 from storage import ArtifactStore
 
 from .definitions import build_definitions
+from .defs.demonstrations import demonstrations
 from .defs.garments import garment_meshes, garment_templates
 from .defs.templates_sync import sync_templates
-from .defs.demonstrations import demonstrations
 from .defs.texturing import garments, texture_candidates
 from .instance import local_instance
 

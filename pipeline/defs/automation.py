@@ -1,11 +1,26 @@
-"""Sensors: template files -> partitions + runless materializations, and declarative automation."""
+"""Sensors (template files -> partitions + runless materializations) and the automation conditions of assets.
+
+No asset module is imported here: the asset modules import their conditions from this one."""
 # No `from __future__ import annotations`: Dagster reads the config and resource annotations at runtime.
 
 import dagster as dg
 
+from .partitions import template_partitions
 from .resources import TemplatesResource
 from .templates_sync import template_changes
-from .partitions import template_partitions
+
+# Re-run a partition when its template's content changes, when the code version changes, or when it is new.
+# Plain eager() would also fire on an upstream event whose data version did not change.
+meshes_automation = (
+    (
+        dg.AutomationCondition.newly_missing()
+        | dg.AutomationCondition.any_deps_match(dg.AutomationCondition.data_version_changed())
+        | dg.AutomationCondition.code_version_changed()
+    ).since_last_handled()
+    & ~dg.AutomationCondition.any_deps_missing()
+    & ~dg.AutomationCondition.any_deps_in_progress()
+    & ~dg.AutomationCondition.in_progress()
+).with_label("template_content_changed")
 
 
 @dg.sensor(minimum_interval_seconds=10, default_status=dg.DefaultSensorStatus.RUNNING)

@@ -48,8 +48,7 @@ def demonstrations(
     keys = context.partition_key.keys_by_dimension
     template, mode = keys["template"], keys["mode"]
     artifact_store = store.store()
-    rows = {r["id"]: r for r in artifact_store.manifest("garments").read().to_pylist()}
-    folders = garment_folders(artifact_store, [rows[g] for g in garments])
+    folders = garment_folders(artifact_store, artifact_store.manifest("garments").rows(garments))
     root = Path(artifact_store.root) / "datasets" / mode / template
     demo = DemoConfig(
         mode=mode, width_px=config.width_px, height_px=config.height_px,
@@ -59,10 +58,7 @@ def demonstrations(
         root, DemoRequest(folders, config.episodes, demo, config.seed, config.workers), artifact_store,
         progress=sys.stderr.isatty(), partition=context.partition_key, run_id=context.run.run_id,
     )  # fmt: skip
-    kept = [
-        r for r in artifact_store.manifest("demonstrations").read().to_pylist()
-        if r["dataset_root"] == str(root.resolve())
-    ]  # fmt: skip
+    kept = artifact_store.manifest("demonstrations").read({"dataset_root": str(root.resolve())}).to_pylist()
     if kept and (problems := validate_dataset(root)):
         raise RuntimeError(f"dataset {root} is invalid: {problems[:5]}")
     lengths = Counter(10 * (r["length"] // 10) for r in kept)

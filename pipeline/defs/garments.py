@@ -9,6 +9,7 @@ from stages.garments.generate import MeshSetRequest, generate_meshes
 from stages.garments.mesh import MESH_CODE_VERSION, MeshConfig
 from stages.garments.verify import verify_mesh_rows
 
+from .automation import meshes_automation
 from .outputs import save_preview, versioned_output
 from .partitions import template_partitions
 from .resources import StoreResource, TemplatesResource
@@ -21,19 +22,6 @@ garment_templates = dg.AssetSpec(
     kinds={"yaml"},
     description="Editable garment template files (one partition per file), observed by `template_file_sensor`.",
 )
-
-# Re-run a partition when its template's content changes, when the code version changes, or when it is new.
-# Plain eager() would also fire on an upstream event whose data version did not change.
-meshes_automation = (
-    (
-        dg.AutomationCondition.newly_missing()
-        | dg.AutomationCondition.any_deps_match(dg.AutomationCondition.data_version_changed())
-        | dg.AutomationCondition.code_version_changed()
-    ).since_last_handled()
-    & ~dg.AutomationCondition.any_deps_missing()
-    & ~dg.AutomationCondition.any_deps_in_progress()
-    & ~dg.AutomationCondition.in_progress()
-).with_label("template_content_changed")
 
 MESHES_VALID_CHECK = "meshes_valid"
 

@@ -1,13 +1,18 @@
-"""Resources: where artifacts live and where the template files are."""
+"""Resources: where artifacts live, where the template files are, and which texturing providers run.
+
+Resources import no asset module: the asset modules import them."""
 
 from __future__ import annotations
 
+import json
 import os
 from pathlib import Path
 
 import dagster as dg
 
 from stages.garments import DEFAULT_TEMPLATES_DIR
+from stages.texturing.combine import Providers
+from stages.texturing.providers import make_describer, make_judge, make_painter
 from storage import ArtifactStore, resolve_data_root
 
 TEMPLATES_ENV = "FOLDNET_TEMPLATES"
@@ -40,12 +45,39 @@ class TemplatesResource(dg.ConfigurableResource):
         return files[partition_key]
 
 
+class TexturingProvidersResource(dg.ConfigurableResource):
+    """Which describer, painter and judge run, with their options as JSON (endpoints, checkpoint paths...).
+
+    Keys never go here: networked providers name the environment variable that holds theirs.
+    """
+
+    describer: str = "grammar"  # grammar | openai
+    describer_options_json: str = "{}"
+    painter: str = "procedural"  # procedural | diffusers | openai
+    painter_options_json: str = "{}"
+    judge: str = "heuristic"  # heuristic | openai | none (the "w/o filter" ablation)
+    judge_options_json: str = "{}"
+    offline_fallbacks: bool = False  # a failing provider hands over to the offline one instead of failing the mesh
+
+    def providers(self) -> Providers:
+        def options(field: str) -> dict:
+            try:
+                return json.loads(getattr(self, field))
+            except json.JSONDecodeError as error:
+                raise ValueError(f"texturing resource, {field}: not JSON ({error})") from None
+
+        made = (
+            make_describer(self.describer, **options("describer_options_json")),
+            make_painter(self.painter, **options("painter_options_json")),
+            make_judge(self.judge, **options("judge_options_json")),
+        )
+        return Providers.with_offline_fallbacks(*made) if self.offline_fallbacks else Providers(*made)
+
+
 def default_resources(data_root: str | None = None, templates_dir: str | None = None) -> dict:
     """Resources from flags, else the environment (``$FOLDNET_DATA``, ``$FOLDNET_TEMPLATES``), else defaults.
 
     Asset values (lists of artifact ids) go through Dagster's default IO manager, into the instance's storage."""
-    from .texturing import TexturingProvidersResource  # its module imports the asset modules, which import this
-
     templates = templates_dir or os.environ.get(TEMPLATES_ENV) or str(DEFAULT_TEMPLATES_DIR)
     return {
         "store": StoreResource(root=resolve_data_root(data_root)),

@@ -1,48 +1,17 @@
 """Texturing assets: K candidate textures per mesh, scored by the judge, and the textured garments."""
 # No `from __future__ import annotations`: Dagster reads the config and resource annotations at runtime.
 
-import json
 import sys
 
 import dagster as dg
 
-from stages.texturing.combine import Providers, TexturingConfig
+from stages.texturing.combine import TexturingConfig
 from stages.texturing.generate import TEXTURING_CODE_VERSION, TexturingRequest, make_garments, make_texture_candidates
-from stages.texturing.providers import make_describer, make_judge, make_painter
 
-from .garments import meshes_automation
+from .automation import meshes_automation
 from .outputs import save_preview, versioned_output
 from .partitions import template_partitions
-from .resources import StoreResource
-
-
-class TexturingProvidersResource(dg.ConfigurableResource):
-    """Which describer, painter and judge run, with their options as JSON (endpoints, checkpoint paths...).
-
-    Keys never go here: networked providers name the environment variable that holds theirs.
-    """
-
-    describer: str = "grammar"  # grammar | openai
-    describer_options_json: str = "{}"
-    painter: str = "procedural"  # procedural | diffusers | openai
-    painter_options_json: str = "{}"
-    judge: str = "heuristic"  # heuristic | openai | none (the "w/o filter" ablation)
-    judge_options_json: str = "{}"
-    offline_fallbacks: bool = False  # a failing provider hands over to the offline one instead of failing the mesh
-
-    def providers(self) -> Providers:
-        def options(field: str) -> dict:
-            try:
-                return json.loads(getattr(self, field))
-            except json.JSONDecodeError as error:
-                raise ValueError(f"texturing resource, {field}: not JSON ({error})") from None
-
-        made = (
-            make_describer(self.describer, **options("describer_options_json")),
-            make_painter(self.painter, **options("painter_options_json")),
-            make_judge(self.judge, **options("judge_options_json")),
-        )
-        return Providers.with_offline_fallbacks(*made) if self.offline_fallbacks else Providers(*made)
+from .resources import StoreResource, TexturingProvidersResource
 
 
 class TextureCandidatesConfig(dg.Config):
@@ -51,14 +20,6 @@ class TextureCandidatesConfig(dg.Config):
     view_width_px: int = TexturingConfig.view_width_px
     view_height_px: int = TexturingConfig.view_height_px
     seed: int = 0
-
-
-def _mesh_rows(store, mesh_ids: list) -> list:
-    rows = {r["id"]: r for r in store.manifest("meshes").read().to_pylist()}
-    missing = [m for m in mesh_ids if m not in rows]
-    if missing:
-        raise KeyError(f"meshes manifest lacks {len(missing)} upstream mesh id(s), e.g. {missing[0]}")
-    return [rows[m] for m in mesh_ids]
 
 
 @dg.asset(
@@ -79,7 +40,7 @@ def texture_candidates(
     artifact_store = store.store()
     providers = texturing.providers()
     request = TexturingRequest(
-        mesh_rows=_mesh_rows(artifact_store, garment_meshes),
+        mesh_rows=artifact_store.manifest("meshes").rows(garment_meshes),
         config=TexturingConfig(config.candidates, config.atlas_px, config.view_width_px, config.view_height_px),
         seed=config.seed,
         partition=context.partition_key,
@@ -114,9 +75,8 @@ def texture_candidates(
 def garments(context: dg.AssetExecutionContext, store: StoreResource, texture_candidates: list):
     """The chosen texture on each mesh: a GLB with the atlas embedded, the keypoint sidecar and a render."""
     artifact_store = store.store()
-    by_id = {r["id"]: r for r in artifact_store.manifest("texture_candidates").read().to_pylist()}
-    candidate_rows = [by_id[c] for c in texture_candidates]
-    mesh_rows = _mesh_rows(artifact_store, [r["mesh_id"] for r in candidate_rows])
+    candidate_rows = artifact_store.manifest("texture_candidates").rows(texture_candidates)
+    mesh_rows = artifact_store.manifest("meshes").rows([r["mesh_id"] for r in candidate_rows])
     result = make_garments(
         artifact_store, candidate_rows, mesh_rows, context.partition_key, context.run.run_id, sys.stderr.isatty()
     )
@@ -128,4 +88,3 @@ def garments(context: dg.AssetExecutionContext, store: StoreResource, texture_ca
     if result.grid_png is not None:
         metadata |= save_preview(artifact_store, "garments", context.partition_key, result.grid_png)
     return versioned_output([r["id"] for r in result.rows], result.digest("garments"), metadata)
-

@@ -6,8 +6,9 @@ import pytest
 from pipeline.definitions import build_definitions
 from pipeline.defs.automation import template_file_sensor
 from pipeline.defs.garments import garment_meshes, garment_templates
+from pipeline.defs.resources import TexturingProvidersResource
 from pipeline.defs.templates_sync import sync_templates
-from pipeline.defs.texturing import TexturingProvidersResource, garments, texture_candidates
+from pipeline.defs.texturing import garments, texture_candidates
 
 ASSETS = [garment_templates, garment_meshes, texture_candidates, garments]
 CANDIDATES = dg.AssetKey("texture_candidates")
@@ -77,7 +78,9 @@ def test_an_edited_template_flows_down_to_its_garments_only(setup):
         cursor = dg.evaluate_automation_conditions(defs=defs, instance=instance, cursor=cursor).cursor
     path = templates / "trousers.yaml"
     path.write_text(path.read_text().replace("thickness_m: 0.04", "thickness_m: 0.045"))
-    for event in template_file_sensor(dg.build_sensor_context(instance=instance, resources=defs.resources)).asset_events:
+    for event in template_file_sensor(
+        dg.build_sensor_context(instance=instance, resources=defs.resources)
+    ).asset_events:
         instance.report_runless_asset_event(event)
     assert _materialize(defs, instance, "trousers", selection=[garment_meshes]).success  # what the sensor runs
     after = dg.evaluate_automation_conditions(defs=defs, instance=instance, cursor=cursor)
