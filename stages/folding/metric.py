@@ -10,10 +10,10 @@ from scipy.spatial.transform import Rotation
 
 @dataclass(frozen=True)
 class FoldMetricConfig:
-    #: success when the mean vertex distance to mesh_gt after rigid alignment is below this (metres). Calibrated on
-    #: this simulator (42 randomized starts over the five templates): 41 of the same starts folded without the
-    #: strategy's last move scored 0.12-0.28, the one below had folded itself before that move (0.064); complete
-    #: scripted folds scored 0.008-0.19 (the README's Fold success calibration section has the distributions)
+    #: success when the mean vertex distance to mesh_gt after rigid alignment is below this (metres): set between
+    #: what complete scripted folds from randomized starts score and what the same starts score folded without the
+    #: strategy's last move, so that an incomplete fold is not taken for a success. The measurements, and when to
+    #: repeat them (after a change of the simulator or a strategy): docs/fold-calibration.md
     threshold_m: float = 0.10
 
     def __post_init__(self) -> None:
