@@ -1,29 +1,28 @@
-"""Border curves: Bezier curves through keypoints, resampled by arc length."""
+"""Border curves: Bezier curves between two points, resampled by arc length.
+
+Plain arrays in and out; the template (``template.sample_edge``) turns keypoint names into points.
+"""
 
 from __future__ import annotations
 
+from collections.abc import Iterable
 from math import comb
-from typing import TYPE_CHECKING, Mapping
 
 import numpy as np
-
-if TYPE_CHECKING:
-    from .template import Edge
 
 _DENSE_SAMPLES = 64  # samples per curve for arc-length estimation; exact enough at garment scale
 
 
-def control_polygon(edge: Edge, points: Mapping[str, np.ndarray]) -> np.ndarray:
-    """Bezier control polygon (k, 2) from ``edge.start`` to ``edge.end``.
+def control_polygon(start: np.ndarray, end: np.ndarray, controls: Iterable[tuple[float, float]]) -> np.ndarray:
+    """Bezier control polygon (k, 2) from point ``start`` to point ``end``.
 
-    Control points are stored in the chord frame (t along the chord, n to its left in chord lengths), so they
-    move with the keypoints when those are randomized.
+    ``controls`` are the inner control points in the chord frame, as ``(t, n)``: t along the chord, n to its left
+    in chord lengths, so they move with the end points when those are randomized.
     """
-    a, b = points[edge.start], points[edge.end]
-    chord = b - a
+    chord = end - start
     left = np.array([-chord[1], chord[0]])
-    inner = [a + t * chord + n * left for t, n in edge.controls]
-    return np.vstack([a, *inner, b])
+    inner = [start + t * chord + n * left for t, n in controls]
+    return np.vstack([start, *inner, end])
 
 
 def bezier(control: np.ndarray, t: np.ndarray) -> np.ndarray:
@@ -34,15 +33,12 @@ def bezier(control: np.ndarray, t: np.ndarray) -> np.ndarray:
     return sum(w * p for w, p in zip(basis, control))
 
 
-def sample_edge(edge: Edge, points: Mapping[str, np.ndarray], start: str, end: str, spacing_m: float) -> np.ndarray:
-    """Points along the edge from keypoint ``start`` to ``end``, evenly spaced by arc length.
+def sample_curve(control: np.ndarray, spacing_m: float) -> np.ndarray:
+    """Points along the Bezier curve of control polygon ``control`` (k, 2), evenly spaced by arc length.
 
-    Both keypoints are included exactly; the number of segments is the smallest that keeps each one no longer
+    Both end points are included exactly; the number of segments is the smallest that keeps each one no longer
     than ``spacing_m``.
     """
-    control = control_polygon(edge, points)
-    if (edge.start, edge.end) != (start, end):
-        control = control[::-1]
     if len(control) == 2:
         dense = control
     else:

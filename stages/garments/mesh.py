@@ -15,8 +15,7 @@ import triangle
 from scipy.spatial import cKDTree
 from shapely.geometry import Polygon
 
-from .curves import sample_edge
-from .template import BODY_PART, LAYERS, GarmentTemplate
+from .template import BODY_PART, LAYERS, GarmentTemplate, sample_edge
 
 FRONT, BACK, SEAM = 1, -1, 0  # values of vertex_layer (face_layer uses FRONT and BACK)
 # Bump when synthesis output changes for the same inputs: it is part of every mesh id and the Dagster code version.

@@ -8,6 +8,7 @@ follow the keypoints), the outline of each layer as a keypoint loop, the parts, 
 from __future__ import annotations
 
 import hashlib
+from collections.abc import Mapping
 from dataclasses import dataclass
 from functools import cached_property
 from pathlib import Path
@@ -17,7 +18,7 @@ import numpy as np
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
-from .curves import sample_edge
+from .curves import control_polygon, sample_curve
 from .keypoints import DETECTOR_CHANNELS, KEYPOINT_NAMES, Category, mirror_name
 
 LAYERS = ("front", "back")
@@ -113,6 +114,19 @@ class Edge:
     @property
     def key(self) -> frozenset[str]:
         return frozenset((self.start, self.end))
+
+
+def sample_edge(edge: Edge, points: Mapping[str, np.ndarray], start: str, end: str, spacing_m: float) -> np.ndarray:
+    """Points along the edge from keypoint ``start`` to ``end`` (its two ends, in either order), evenly spaced by
+    arc length.
+
+    Both keypoints are included exactly; the number of segments is the smallest that keeps each one no longer
+    than ``spacing_m``.
+    """
+    control = control_polygon(points[edge.start], points[edge.end], edge.controls)
+    if (edge.start, edge.end) != (start, end):
+        control = control[::-1]
+    return sample_curve(control, spacing_m)
 
 
 @dataclass(frozen=True)
