@@ -1,0 +1,1 @@
+"""Learning from demonstrations: the diffusion policy, its training, and closed-loop evaluation in the simulator."""

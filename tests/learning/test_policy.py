@@ -1,0 +1,148 @@
+"""The diffusion policy's pieces: the paper's loss mask, normalisation, training windows, training and resume."""
+
+import json
+
+import numpy as np
+import pytest
+import torch
+
+from stages.datasets import LeRobotWriter
+from stages.learning.checkpoint import load_policy, read_config, training_garments
+from stages.learning.config import PRESETS, PolicyConfig
+from stages.learning.data import ENVIRONMENT_KEY, WindowSampler, load_demonstrations
+from stages.learning.normalize import Normalizer, RangeStats
+from stages.learning.policy import chunk_mask, masked_chunk_loss
+from stages.learning.train import train_policy
+from stages.simulation.action import ACTION_DIM, GRIP
+
+K = 4  # keypoints in the synthetic datasets
+
+
+def test_chunk_mask_zeroes_the_first_zero_weight_action_and_everything_after_it():
+    weights = np.array([[1, 1, 0, 1, 1, 0], [1, 1, 1, 1, 1, 1], [0, 1, 1, 1, 1, 1]], np.float32)
+    expected = np.array([[1, 1, 0, 0, 0, 0], [1, 1, 1, 1, 1, 1], [0, 0, 0, 0, 0, 0]], np.float32)
+    assert np.array_equal(chunk_mask(weights), expected)
+
+
+def test_masked_loss_counts_only_masked_in_positions():
+    predicted, target = torch.zeros(1, 4, 2), torch.zeros(1, 4, 2)
+    target[0, 0] = 1.0  # error 1 per dim at position 0
+    target[0, 3] = 3.0  # error 9 per dim at position 3, masked out
+    mask = torch.tensor([[1.0, 1.0, 1.0, 0.0]])
+    assert masked_chunk_loss(predicted, target, mask).item() == pytest.approx(1.0 / 3.0)
+
+
+def test_normaliser_maps_ranges_to_plus_minus_one_and_keeps_grippers_binary():
+    values = np.zeros((10, ACTION_DIM), np.float32)
+    values[:, 0] = np.linspace(-0.3, 0.5, 10)
+    values[:, 1] = 0.25  # constant: centred, not scaled
+    stats = RangeStats.of(values, tuple(GRIP.values()))  # grippers never closed in the data: still 0 / 1
+    norm = Normalizer(stats)
+    x = torch.from_numpy(values)
+    y = norm(x)
+    assert y[:, 0].min().item() == pytest.approx(-1) and y[:, 0].max().item() == pytest.approx(1)
+    assert torch.allclose(y[:, 1], torch.zeros(10))
+    closed = torch.zeros(1, ACTION_DIM)
+    closed[0, GRIP["left"]] = 1.0
+    assert norm(closed)[0, GRIP["left"]].item() == pytest.approx(1.0)
+    assert norm(torch.zeros(1, ACTION_DIM))[0, GRIP["right"]].item() == pytest.approx(-1.0)
+    assert torch.allclose(norm.inverse(y), x, atol=1e-6)
+
+
+def _features(environment: bool) -> dict:
+    axes = [f"a{i}" for i in range(ACTION_DIM)]
+    features = {
+        "observation.state": {"dtype": "float32", "shape": [ACTION_DIM], "names": axes},
+        "action": {"dtype": "float32", "shape": [ACTION_DIM], "names": axes},
+        "weight": {"dtype": "float32", "shape": [1], "names": None},
+        "garment_id": {"dtype": "string", "shape": [1], "names": None},
+    }
+    if environment:
+        features[ENVIRONMENT_KEY] = {"dtype": "float32", "shape": [3 * K],
+                                     "names": [f"k{i}.{c}" for i in range(K) for c in "xyz"]}  # fmt: skip
+    return features
+
+
+def synthetic_dataset(root, episodes=3, length=12, environment=True, zero_weight_at=None, garment="g"):
+    """Episodes whose action is a known function of the keypoints (so a policy can learn it)."""
+    rng = np.random.default_rng(0)
+    with LeRobotWriter(root, 5, _features(environment), "test") as writer:
+        for e in range(episodes):
+            kp = rng.uniform(-0.3, 0.3, (length, 3 * K)).astype(np.float32)
+            action = np.zeros((length, ACTION_DIM), np.float32)
+            action[:, :3] = kp[:, :3]
+            action[:, 4:7] = kp[:, 3:6]
+            action[length // 2 :, GRIP["left"]] = 1.0
+            weight = np.ones(length, np.float32)
+            if zero_weight_at is not None:
+                weight[zero_weight_at] = 0.0
+            frames = {"observation.state": np.roll(action, 1, axis=0), "action": action, "weight": weight,
+                      "garment_id": f"{garment}{e}"}  # fmt: skip
+            if environment:
+                frames[ENVIRONMENT_KEY] = kp
+            writer.add_episode(frames, {}, "fold")
+    return root
+
+
+def test_windows_clamp_to_their_episode_and_carry_the_mask(tmp_path):
+    root = synthetic_dataset(tmp_path / "d", episodes=2, length=12, zero_weight_at=5)
+    data = load_demonstrations([root], "keypoints")
+    config = PolicyConfig(n_obs_steps=2, horizon=8, n_action_steps=4, down_dims=(16, 32), n_groups=4)
+    sampler = WindowSampler(data, config)
+    assert len(sampler) == 24
+    assert list(sampler.obs_index[0]) == [0, 0]  # the first frame repeats before the start
+    assert list(sampler.action_index[12]) == [12, 12, 13, 14, 15, 16, 17, 18]  # episode 2 starts at 12
+    assert list(sampler.action_index[10]) == [9, 10, 11, 11, 11, 11, 11, 11]  # the last frame repeats
+    assert list(sampler.mask[3]) == [1, 1, 1, 0, 0, 0, 0, 0]  # chunk 2..9 holds the zero weight at 5
+    batch = sampler.batch(np.array([0, 13]))
+    assert batch["environment_state"].shape == (2, 2, 3 * K) and batch["action"].shape == (2, 8, ACTION_DIM)
+    assert torch.equal(batch["action"][1, 0], torch.from_numpy(data.action[12]))
+
+
+def test_a_dataset_without_keypoints_is_refused_with_the_file_named(tmp_path):
+    root = synthetic_dataset(tmp_path / "old", environment=False)
+    with pytest.raises(ValueError, match=r"old/meta/info.json: feature 'observation.environment_state' missing"):
+        load_demonstrations([root], "keypoints")
+
+
+def test_tiny_training_writes_a_loadable_checkpoint_and_resume_continues_it(tmp_path):
+    root = synthetic_dataset(tmp_path / "d", episodes=3)
+    preset = PRESETS["tiny"]
+    out = tmp_path / "policy"
+    first = train_policy([root], preset.policy, preset.train.model_copy(update={"steps": 10}), out, progress=False)
+    assert first.steps == 10 and np.isfinite(first.final_loss)
+    for name in ("model.safetensors", "config.json", "training_state.pt", "loss_curve.png"):
+        assert (out / name).is_file(), name
+    record = read_config(out)
+    assert record["step"] == 10 and record["datasets"][0]["episodes"] == 3
+    assert training_garments(out) == {"g0", "g1", "g2"}
+    with pytest.raises(FileExistsError, match="--resume"):
+        train_policy([root], preset.policy, preset.train, out, progress=False)
+    second = train_policy([root], preset.policy, preset.train, out, resume=True, progress=False)
+    assert second.steps == preset.train.steps and read_config(out)["step"] == preset.train.steps
+    policy, raw = load_policy(out), load_policy(out, ema=False)
+    assert any(not torch.equal(a, b) for a, b in zip(policy.parameters(), raw.parameters())), "EMA differs"
+    obs = {"state": torch.zeros(1, 2, ACTION_DIM), "environment_state": torch.zeros(1, 2, 3 * K)}
+    chunk = policy.sample_chunk(obs)
+    assert chunk.shape == (1, preset.policy.horizon, ACTION_DIM)
+    grips = chunk[..., list(GRIP.values())]
+    assert torch.all((grips == 0) | (grips == 1))
+    json.loads((out / "config.json").read_text())
+
+
+def test_resume_refuses_other_datasets(tmp_path):
+    preset = PRESETS["tiny"]
+    a, b = synthetic_dataset(tmp_path / "a"), synthetic_dataset(tmp_path / "b", episodes=2)
+    train_policy([a], preset.policy, preset.train.model_copy(update={"steps": 2}), tmp_path / "p", progress=False)
+    with pytest.raises(ValueError, match="other datasets"):
+        train_policy([b], preset.policy, preset.train, tmp_path / "p", resume=True, progress=False)
+
+
+def test_training_reduces_the_loss_on_a_learnable_mapping(tmp_path):
+    root = synthetic_dataset(tmp_path / "d", episodes=4, length=16)
+    preset = PRESETS["tiny"]
+    config = preset.train.model_copy(update={"steps": 150, "batch_size": 32, "learning_rate": 1e-3})
+    result = train_policy([root], preset.policy, config, tmp_path / "p", progress=False)
+    losses = torch.load(tmp_path / "p" / "training_state.pt", weights_only=False)["losses"]
+    assert np.mean(losses[-20:]) < 0.9 * np.mean(losses[:20]), (np.mean(losses[:20]), np.mean(losses[-20:]))
+    assert result.loader_samples_per_second > 3 * result.samples_per_second
