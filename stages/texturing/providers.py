@@ -6,9 +6,11 @@ the endpoint's own fields given flat (``base_url=..., model=...``); the remainin
 
 from __future__ import annotations
 
+import json
 from collections.abc import Callable, Mapping
 from typing import Any
 
+from .combine import Providers
 from .describe import GrammarDescriber, OpenAIChatDescriber
 from .judge import HeuristicJudge, NoFilterJudge, OpenAIVisionJudge
 from .openai_compat import EndpointConfig
@@ -45,6 +47,8 @@ JUDGES: Mapping[str, Callable[..., Judge]] = {
     "openai": _with_endpoint(OpenAIVisionJudge),
     "none": NoFilterJudge,
 }
+# the offline providers, the ones ``Providers()`` holds: what a config or the CLI runs unless told otherwise
+DEFAULT_DESCRIBER, DEFAULT_PAINTER, DEFAULT_JUDGE = "grammar", "procedural", "heuristic"
 
 
 def _make(role: str, table: Mapping[str, Callable[..., Any]], name: str, options: dict[str, Any]) -> Any:
@@ -69,3 +73,28 @@ def make_painter(name: str, **options: Any) -> Painter:
 def make_judge(name: str, **options: Any) -> Judge:
     """``"heuristic"``, ``"openai"`` (``endpoint``, ``max_image_px``) or ``"none"`` (the no-filter ablation)."""
     return _make("judge", JUDGES, name, options)
+
+
+def build_providers(
+    describer: str = DEFAULT_DESCRIBER, painter: str = DEFAULT_PAINTER, judge: str = DEFAULT_JUDGE, *,
+    describer_options: str = "{}", painter_options: str = "{}", judge_options: str = "{}",
+    offline_fallbacks: bool = False, options_label: str = "{role} options",
+) -> Providers:  # fmt: skip
+    """The providers a config or the command line names, each role's options as JSON text; with
+    ``offline_fallbacks`` a failing provider hands over to the offline one instead of failing the mesh.
+
+    A ValueError says what is wrong; ``options_label`` names a role's options there as the caller's user wrote
+    them (``"--{role}-options"`` on the command line)."""
+    texts = {"describer": describer_options, "painter": painter_options, "judge": judge_options}
+    options = {}
+    for role, text in texts.items():
+        try:
+            options[role] = json.loads(text)
+        except json.JSONDecodeError as error:
+            raise ValueError(f"{options_label.format(role=role)}: not JSON ({error})") from None
+    made = (
+        make_describer(describer, **options["describer"]),
+        make_painter(painter, **options["painter"]),
+        make_judge(judge, **options["judge"]),
+    )
+    return Providers.with_offline_fallbacks(*made) if offline_fallbacks else Providers(*made)
