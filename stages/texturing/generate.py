@@ -17,6 +17,7 @@ import numpy as np
 from PIL import Image
 from tqdm import tqdm
 
+from stages.garments.generate import MeshSetRequest, generate_meshes
 from stages.garments.io import load_garment
 from stages.garments.preview import preview_grid
 from storage import ArtifactStore, artifact_id, canonical_json, content_hash
@@ -208,6 +209,25 @@ def make_garments(
     finally:
         out.flush()
     return StageResult(rows, [], _grid(tiles))
+
+
+@dataclass(frozen=True)
+class TexturedGarments:
+    candidates: StageResult  # its ``failures``: the meshes whose providers failed, left out of ``garments``
+    garments: StageResult
+
+
+def textured_garments(
+    store: ArtifactStore, meshes: MeshSetRequest, config: TexturingConfig | None = None,
+    providers: Providers | None = None, progress: bool = False,
+) -> TexturedGarments:  # fmt: skip
+    """Meshes -> candidate sets -> garments of one template, made or found in ``store``: the chain the pipeline's
+    assets run, for callers without Dagster (the CLI, benchmarks). The texturing seed is the meshes' seed;
+    ``providers`` default to the offline ones."""
+    mesh_rows = generate_meshes(store, meshes, progress=progress).mesh_rows
+    request = TexturingRequest(mesh_rows, config or TexturingConfig(), meshes.seed)
+    candidates = make_texture_candidates(store, request, providers or Providers(), progress)
+    return TexturedGarments(candidates, make_garments(store, candidates.rows, mesh_rows, progress=progress))
 
 
 def _artifact_row(
