@@ -6,7 +6,6 @@ import argparse
 import json
 import os
 import socket
-import subprocess
 import sys
 from pathlib import Path
 
@@ -84,7 +83,9 @@ def cmd_ui(args: argparse.Namespace) -> int:
         "-p",
         str(args.port),
     ]
-    return subprocess.call(command, env=os.environ | {"DAGSTER_HOME": str(home)})
+    # exec, not a child: a supervisor's SIGTERM (or Ctrl-C) then reaches `dagster dev` itself, which shuts its
+    # webserver, daemon and code server down; a foldnet parent would die and leave them holding the port
+    os.execve(sys.executable, command, os.environ | {"DAGSTER_HOME": str(home)})
 
 
 def cmd_meshes(args: argparse.Namespace) -> int:
