@@ -2,12 +2,15 @@
 
 from __future__ import annotations
 
+import functools
 import os
 import platform
 import tempfile
 import time
 import timeit
+from collections.abc import Callable, Iterable
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -17,7 +20,23 @@ from stages.garments.mesh import MeshConfig, synthesize_mesh
 from stages.garments.template import load_template
 from stages.garments.validity import check_mesh
 
+if TYPE_CHECKING:
+    from stages.robot import RobotConfig
 
+
+def _probed(bench: Callable[..., dict]) -> Callable[..., dict]:
+    """``bench`` with ``host_probe_ns``: the host's speed just before and just after its runs (see
+    :func:`host_probe_ns`), so its figures can be read against how busy the host was."""
+
+    @functools.wraps(bench)
+    def run(*args, **kwargs) -> dict:
+        before = host_probe_ns()
+        return bench(*args, **kwargs) | {"host_probe_ns": [before, host_probe_ns()]}
+
+    return run
+
+
+@_probed
 def bench_meshes(per_template: int = 40, edge_length_m: float = MeshConfig.edge_length_m) -> dict:
     """Synthesis + validity of ``per_template`` garments of every template, in this one process (one core).
 
@@ -107,6 +126,20 @@ class _HostProbe:
         return 1e9 * min(seconds) / self.iterations
 
 
+@functools.cache
+def _host_probe() -> _HostProbe:
+    from stages.simulation.backend import init_taichi
+
+    init_taichi()  # the CPU backend, as the simulator starts it (a no-op once it has)
+    return _HostProbe()
+
+
+def host_probe_ns() -> float:
+    """The host's speed now, ns per iteration of :class:`_HostProbe`'s sweep (one probe per process, compiled on
+    first use): every benchmark records it around its runs."""
+    return _host_probe().measure_ns()
+
+
 def bench_sim(vertex_targets: tuple[int, ...] = (2000, 4000, 8000), self_collision: bool = True,
               repeats: int = 3) -> list[dict]:  # fmt: skip
     """Half folds of a short-sleeved t-shirt at several resolutions: substeps per second with everything a step
@@ -116,13 +149,12 @@ def bench_sim(vertex_targets: tuple[int, ...] = (2000, 4000, 8000), self_collisi
     run's, as ``timeit`` reports, because on a shared machine the slower runs measure the neighbours' load (the
     runs' rates are listed too). Substeps are those the solver ran: steps the garment slept through (see
     ``ClothEnv.asleep``) count towards the real-time factor only. ``host_probe_ns_runs`` is the host's speed just
-    before each run (see :class:`_HostProbe`): one well above the machine's usual figure marks a busy host."""
+    before each run (see :func:`host_probe_ns`): one well above the machine's usual figure marks a busy host."""
     from stages.simulation.env import ClothEnv, ResetOptions, SimConfig
     from stages.simulation.scripted import half_fold
 
     config = SimConfig(self_collision=self_collision)
     env = ClothEnv(config)
-    probe = _HostProbe()
     template = load_template(DEFAULT_TEMPLATES_DIR / "tshirt_short.yaml")
     reference = len(synthesize_mesh(template, 0).vertices)
     results = []
@@ -132,7 +164,7 @@ def bench_sim(vertex_targets: tuple[int, ...] = (2000, 4000, 8000), self_collisi
         env.reset(mesh, 0, ResetOptions(perfect=True, settle_steps=1))  # compiles kernels on first use
         walls, probes = [], []
         for _ in range(repeats):
-            probes.append(probe.measure_ns())
+            probes.append(host_probe_ns())
             env.reset(mesh, 0, ResetOptions(perfect=True, settle_steps=0))
             steps_before, start = env.simulated_steps, time.perf_counter()
             frames = half_fold(env)
@@ -203,6 +235,7 @@ def _render_worker(width: int, height: int, frames: int, barrier, seconds) -> No
     seconds.put(_render_frames(renderer, poses, grippers, frames))
 
 
+@_probed
 def bench_render(frames: int = 300, workers: int | None = None) -> dict:
     """Frames per second for a textured ~4K-vertex hoodie with table and two grippers, RGB + depth + mask read
     back every frame, at 480x360 and 224x224.
@@ -255,6 +288,7 @@ def _gl_renderer() -> str:
         ctx.release()
 
 
+@_probed
 def bench_garments(per_template: int = 6, candidates: int = 3) -> dict:
     """Textured garments per second on the offline providers, K candidates each, everything included: describe,
     paint, render, judge, choose, write the candidate and garment artifacts (meshes are made beforehand)."""
@@ -283,19 +317,22 @@ def bench_garments(per_template: int = 6, candidates: int = 3) -> dict:
     }  # fmt: skip
 
 
-def bench_demos(episodes: int = 4, workers: int = 2, width_px: int = 224, height_px: int = 224) -> dict:
+@_probed
+def bench_demos(episodes: int = 4, workers: int = 2) -> dict:
     """Rendered demonstrations on this machine: ``episodes`` perfect-mode t-shirt episodes over two garments with
-    ``workers`` spawned processes, everything included (simulation, mesh_gt, IK, rendering, encoding, writing)."""
+    ``workers`` spawned processes, everything included (simulation, mesh_gt, IK, rendering, encoding, writing);
+    images of the dataset's default size."""
     from stages.datasets import validate_dataset
-    from stages.folding.demos import DemoConfig, DemoRequest, generate_demonstrations
+    from stages.folding.demos import DemoConfig, DemoRequest, garment_folders, generate_demonstrations
+    from stages.garments.generate import MeshSetRequest
+    from stages.texturing.generate import textured_garments
     from storage import ArtifactStore
 
-    from .cli import textured_garments
-
+    config = DemoConfig()
     with tempfile.TemporaryDirectory() as tmp:
         store = ArtifactStore(Path(tmp) / "store")
-        garments = textured_garments(store, DEFAULT_TEMPLATES_DIR / "tshirt_short.yaml", 2, 0, progress=False)
-        request = DemoRequest(garments, episodes, DemoConfig(width_px=width_px, height_px=height_px), 0, workers)
+        made = textured_garments(store, MeshSetRequest(DEFAULT_TEMPLATES_DIR / "tshirt_short.yaml", count=2))
+        request = DemoRequest(garment_folders(store, made.garments.rows), episodes, config, 0, workers)
         summary = generate_demonstrations(Path(tmp) / "dataset", request, store)
         valid = not validate_dataset(Path(tmp) / "dataset")
     per_demo = summary.seconds / max(summary.kept, 1)  # a demonstration is a kept (successful, rendered) episode
@@ -303,19 +340,113 @@ def bench_demos(episodes: int = 4, workers: int = 2, width_px: int = 224, height
         "benchmark": "demos", "demos_per_day": 86400 / per_demo, "seconds_per_demo": per_demo,
         "attempts_per_day": 86400 * summary.attempted / summary.seconds,
         "attempted": summary.attempted, "kept": summary.kept, "mean_length": float(np.mean(summary.lengths or [0])),
-        "workers": workers, "image": f"{width_px}x{height_px}", "dataset_valid": valid,
+        "workers": workers, "image": f"{config.width_px}x{config.height_px}", "dataset_valid": valid,
         "note": "includes worker start-up (Taichi compile) and each garment's mesh_gt reference fold",
         "target_demos_per_day": 2000, "machine": _machine(),
     }  # fmt: skip
 
 
-def bench_ik() -> dict:
-    from stages.robot import bench_ik as run
+@_probed
+def bench_paint(repeats: int = 5, atlas_px: int | None = None) -> dict:
+    """Milliseconds per atlas of the procedural painter for each pattern, with its costliest options (three
+    colours, denim weave, a text print): the median of ``repeats`` seeds after a warm-up. ``atlas_px``: the
+    texturing stage's atlas unless given."""
+    from stages.texturing.combine import TexturingConfig
+    from stages.texturing.lexicon import PATTERNS
+    from stages.texturing.paint import ProceduralPainter
+    from stages.texturing.types import TextureDescription
 
-    return {"benchmark": "ik", **run(), "machine": _machine()}
+    px = atlas_px or TexturingConfig.atlas_px
+    painter, per_pattern = ProceduralPainter(), {}
+    for pattern in PATTERNS:
+        description = TextureDescription(
+            category="tshirt", prompt=f"{pattern} denim with a text print", pattern=pattern,
+            palette=("#1f2a44", "#f0ede6", "#a8282c"), scale_m=0.04, motif="text", material="denim",
+        )  # fmt: skip
+        painter.paint(description, 0, px)  # warm-up: fonts, caches
+        paint = functools.partial(painter.paint, description, size_px=px)
+        seconds = [timeit.timeit(functools.partial(paint, seed=seed), number=1) for seed in range(repeats)]
+        per_pattern[pattern] = 1e3 * float(np.median(seconds))
+    return {
+        "benchmark": "paint", "ms_per_atlas_median": float(np.median(list(per_pattern.values()))),
+        "ms_per_atlas_max": max(per_pattern.values()), "ms_per_atlas": per_pattern, "atlas_px": px,
+        "repeats": repeats, "painter": painter.name, "machine": _machine(),
+    }  # fmt: skip
 
 
-def bench_writer() -> dict:
-    from stages.datasets import bench_writer as run
+@_probed
+def bench_ik(robot: RobotConfig | None = None, grid_step_m: float = 0.1, repeats: int = 3) -> dict:
+    """IK speed and reach of a robot configuration (``None``: the default one): warm-started bimanual solves
+    along ``scripted_trajectory`` (each step starts from the previous solution), cold solves of the same
+    targets, and ``reachability``."""
+    from stages.robot import BimanualIK, reachability, scripted_trajectory
 
-    return {"benchmark": "writer", **run(), "machine": _machine()}
+    ik = BimanualIK(robot)
+    path = scripted_trajectory()
+    warm_s, cold_s, warm_it, cold_it, ok = [], [], [], [], 0
+    for _ in range(repeats):
+        prev = ik.solve(*path[0])
+        for left, right in path[1:]:
+            t0 = time.perf_counter()
+            prev = ik.solve(left, right, q_init=prev)
+            warm_s.append(time.perf_counter() - t0)
+            warm_it.append(sum(prev.iterations.values()))
+            ok += prev.ok
+    for left, right in path:
+        t0 = time.perf_counter()
+        res = ik.solve(left, right)
+        cold_s.append(time.perf_counter() - t0)
+        cold_it.append(sum(res.iterations.values()))
+    reach = reachability(ik, grid_step_m)
+    return {
+        "benchmark": "ik",
+        "trajectory_steps": len(path),
+        "warm_ms_per_bimanual_solve": 1e3 * float(np.mean(warm_s)),
+        "warm_ms_median": 1e3 * float(np.median(warm_s)),
+        "warm_ms_p95": 1e3 * float(np.percentile(warm_s, 95)),
+        "warm_iterations_per_solve": float(np.mean(warm_it)),
+        "warm_success_rate": ok / len(warm_s),
+        "cold_ms_per_bimanual_solve": 1e3 * float(np.mean(cold_s)),
+        "cold_iterations_per_solve": float(np.mean(cold_it)),
+        "grid_success_rate": reach["required"],
+        "reachability": {k: v for k, v in reach.items() if k != "unreached"},
+        "unreached_points": len(reach["unreached"]),
+        "machine": _machine(),
+    }
+
+
+@_probed
+def bench_writer(steps: int = 120, sizes: Iterable[tuple[int, int]] = ((224, 224), (480, 360)),
+                 video_codec: str = "h264") -> dict:  # fmt: skip
+    """Seconds to write one ``steps``-step episode (state, action, one camera) per video size (width x height),
+    and the encoder's frames per second on the same frames; synthetic smooth frames, fsync on."""
+    from stages.datasets import LeRobotWriter, encode_video
+    from stages.datasets.lerobot import synthetic_frames
+    from stages.datasets.video import ENCODERS
+
+    result: dict = {"benchmark": "writer", "steps": steps, "video_codec": video_codec,
+                    "encoder": ENCODERS[video_codec]}  # fmt: skip
+    rng = np.random.default_rng(0)
+    columns = {k: rng.normal(size=(steps, 8)).astype(np.float32) for k in ("observation.state", "action")}
+    for width, height in sizes:
+        frames = synthetic_frames(steps, height, width)
+        features = {k: {"dtype": "float32", "shape": [8]} for k in columns}
+        features["observation.images.head"] = {"dtype": "video", "shape": [height, width, 3]}
+        with tempfile.TemporaryDirectory() as tmp:
+            start = time.perf_counter()
+            encode_video(frames, Path(tmp) / "bench.mp4", 10, video_codec)
+            encode_s = time.perf_counter() - start
+            with LeRobotWriter(Path(tmp) / "ds", 10, features, "bench", video_codec) as writer:
+                start = time.perf_counter()
+                writer.add_episode(columns, {"observation.images.head": frames}, "bench")
+                write_s = time.perf_counter() - start
+        size = f"{width}x{height}"
+        result |= {f"write_s_{size}": write_s, f"encode_s_{size}": encode_s, f"encode_fps_{size}": steps / encode_s}
+    result["machine"] = _machine()
+    return result
+
+
+BENCHMARKS: dict[str, Callable[..., dict | list[dict]]] = {
+    "meshes": bench_meshes, "sim": bench_sim, "render": bench_render, "garments": bench_garments,
+    "paint": bench_paint, "demos": bench_demos, "ik": bench_ik, "writer": bench_writer,
+}  # fmt: skip

@@ -7,7 +7,6 @@ from .lerobot import (
     EpisodeInfo,
     LeRobotWriter,
     PreparedEpisode,
-    bench_writer,
     normalize_features,
 )
 from .validate import load_episode, validate_dataset
@@ -22,7 +21,6 @@ __all__ = [
     "PreparedEpisode",
     "VideoError",
     "available_codecs",
-    "bench_writer",
     "decode_video",
     "encode_video",
     "load_episode",

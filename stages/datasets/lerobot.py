@@ -32,7 +32,6 @@ import os
 import re
 import shutil
 import tempfile
-import time
 from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -44,7 +43,7 @@ import pyarrow.parquet as pq
 
 from storage.atomic import atomic_path, is_temporary
 
-from .video import ENCODERS, PIX_FMT, check_codec, check_frames, encode_video
+from .video import PIX_FMT, check_codec, check_frames, encode_video
 
 CODEBASE_VERSION = "v2.1"
 DATA_PATH = "data/chunk-{episode_chunk:03d}/episode_{episode_index:06d}.parquet"
@@ -647,7 +646,7 @@ def _rmdir_quietly(path: Path) -> None:
         pass
 
 
-# ---------------------------------------------------------------------------------------------- benchmark
+# ------------------------------------------------------------------- synthetic frames (tests, benchmarks)
 
 
 def synthetic_frames(length: int, height: int, width: int, seed: int = 0) -> np.ndarray:
@@ -661,29 +660,3 @@ def synthetic_frames(length: int, height: int, width: int, seed: int = 0) -> np.
     out[..., 1] = 128 + 90 * np.cos(y / height * 2 * np.pi + 0.1 * t + phase[1])
     out[..., 2] = 128 + 60 * np.sin((x + y) / (width + height) * 4 * np.pi - 0.15 * t + phase[2])
     return out
-
-
-def bench_writer(steps: int = 120, sizes: Iterable[tuple[int, int]] = ((224, 224), (480, 360)),
-                 video_codec: str = "h264") -> dict:  # fmt: skip
-    """Seconds to write one ``steps``-step episode (state, action, one camera) per video size (width x height),
-    and the encoder's frames per second on the same frames; synthetic smooth frames, fsync on."""
-    result: dict[str, Any] = {"benchmark": "dataset_writer", "steps": steps, "video_codec": video_codec,
-                              "encoder": ENCODERS[video_codec]}  # fmt: skip
-    rng = np.random.default_rng(0)
-    columns = {k: rng.normal(size=(steps, 8)).astype(np.float32) for k in ("observation.state", "action")}
-    for width, height in sizes:
-        frames = synthetic_frames(steps, height, width)
-        features = {k: {"dtype": "float32", "shape": [8]} for k in columns}
-        features["observation.images.head"] = {"dtype": "video", "shape": [height, width, 3]}
-        with tempfile.TemporaryDirectory() as tmp:
-            start = time.perf_counter()
-            encode_video(frames, Path(tmp) / "bench.mp4", 10, video_codec)
-            encode_s = time.perf_counter() - start
-            with LeRobotWriter(Path(tmp) / "ds", 10, features, "bench", video_codec) as writer:
-                start = time.perf_counter()
-                writer.add_episode(columns, {"observation.images.head": frames}, "bench")
-                write_s = time.perf_counter() - start
-        size = f"{width}x{height}"
-        result |= {f"write_s_{size}": write_s, f"encode_s_{size}": encode_s, f"encode_fps_{size}": steps / encode_s}
-    result["machine"] = {"cpu_count": os.cpu_count()}
-    return result

@@ -10,12 +10,12 @@ camera = ik.robot.head_camera(480, 360)            # a stages.rendering.PinholeC
 ```
 """
 
-from .ik import ArmSolution, BimanualIK, IKConfig, IKResult, bench_ik, reachability, scripted_trajectory
+from .ik import ArmSolution, BimanualIK, IKConfig, IKResult, reachability, scripted_trajectory
 from .model import ArmMount, CameraIntrinsics, RobotConfig, RobotModel, TipPose
 from .urdf import ARM_JOINT_NAMES, FINGER_JOINT_NAMES, JOINT_NAMES, SIDES, build_urdf
 
 __all__ = [
     "ARM_JOINT_NAMES", "FINGER_JOINT_NAMES", "JOINT_NAMES", "SIDES", "ArmMount", "ArmSolution", "BimanualIK",
-    "CameraIntrinsics", "IKConfig", "IKResult", "RobotConfig", "RobotModel", "TipPose", "bench_ik", "build_urdf",
+    "CameraIntrinsics", "IKConfig", "IKResult", "RobotConfig", "RobotModel", "TipPose", "build_urdf",
     "reachability", "scripted_trajectory",
 ]  # fmt: skip

@@ -13,7 +13,6 @@ clipped: the returned angles are the closest pose, within limits.
 from __future__ import annotations
 
 import itertools
-import time
 from dataclasses import dataclass
 from typing import NamedTuple
 
@@ -230,38 +229,3 @@ def scripted_trajectory(max_step_m: float = 0.025) -> np.ndarray:
         n = int(np.ceil(np.abs(b - a).max() / max_step_m * np.sqrt(3)))
         path += [a + (b - a) * t for t in np.linspace(0, 1, n + 1)[1:]]
     return np.array(path)
-
-
-def bench_ik(robot: RobotConfig | None = None, grid_step_m: float = 0.1, repeats: int = 3) -> dict:
-    """IK speed and reach of a robot configuration: warm-started bimanual solves along ``scripted_trajectory``
-    (each step starts from the previous solution), cold solves of the same targets, and ``reachability``."""
-    ik = BimanualIK(robot)
-    path = scripted_trajectory()
-    warm_s, cold_s, warm_it, cold_it, ok = [], [], [], [], 0
-    for _ in range(repeats):
-        prev = ik.solve(*path[0])
-        for left, right in path[1:]:
-            t0 = time.perf_counter()
-            prev = ik.solve(left, right, q_init=prev)
-            warm_s.append(time.perf_counter() - t0)
-            warm_it.append(sum(prev.iterations.values()))
-            ok += prev.ok
-    for left, right in path:
-        t0 = time.perf_counter()
-        res = ik.solve(left, right)
-        cold_s.append(time.perf_counter() - t0)
-        cold_it.append(sum(res.iterations.values()))
-    reach = reachability(ik, grid_step_m)
-    return {
-        "trajectory_steps": len(path),
-        "warm_ms_per_bimanual_solve": 1e3 * float(np.mean(warm_s)),
-        "warm_ms_median": 1e3 * float(np.median(warm_s)),
-        "warm_ms_p95": 1e3 * float(np.percentile(warm_s, 95)),
-        "warm_iterations_per_solve": float(np.mean(warm_it)),
-        "warm_success_rate": ok / len(warm_s),
-        "cold_ms_per_bimanual_solve": 1e3 * float(np.mean(cold_s)),
-        "cold_iterations_per_solve": float(np.mean(cold_it)),
-        "grid_success_rate": reach["required"],
-        "reachability": {k: v for k, v in reach.items() if k != "unreached"},
-        "unreached_points": len(reach["unreached"]),
-    }

@@ -297,7 +297,7 @@ def _apply_motif(rgb: np.ndarray, p: Plan, g: _Grid) -> None:
 
 
 class ProceduralPainter:
-    """Paints the atlas from the structured description with numpy (about 10-20 ms at 512 px).
+    """Paints the atlas from the structured description with numpy, in milliseconds (``foldnet bench paint``).
 
     Patterns: solid, stripes (horizontal/vertical/diagonal), gingham checks, tartan plaid (twill-woven sett),
     half-drop dots, heather (streaked fibre flecks), vertical/horizontal gradients; a print (circle, ring,

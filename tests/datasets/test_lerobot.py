@@ -17,7 +17,6 @@ from stages.datasets import (
     LeRobotWriter,
     VideoError,
     available_codecs,
-    bench_writer,
     encode_video,
     load_episode,
     validate_dataset,
@@ -175,11 +174,6 @@ def test_episodes_prepared_in_a_worker_are_added_by_the_writer(tmp_path):
         info = writer.add_prepared(prepared)
     assert info.length == 5 and validate_dataset(tmp_path) == []
     assert not (tmp_path / ".staging").exists()
-
-
-def test_bench_writer_reports_times(tmp_path):
-    result = bench_writer(steps=6, sizes=((64, 48),))
-    assert result["write_s_64x48"] > 0 and result["encode_fps_64x48"] > 0
 
 
 # ---------------------------------------------------------------------------------------------- corruptions

@@ -8,7 +8,7 @@ import pytest
 from pydantic import ValidationError
 
 from stages.rendering import head_camera
-from stages.robot.ik import DOWN, BimanualIK, bench_ik, garment_area_grid, reachability, scripted_trajectory
+from stages.robot.ik import DOWN, BimanualIK, garment_area_grid, reachability, scripted_trajectory
 from stages.robot.model import ArmMount, RobotConfig, RobotModel
 from stages.robot.urdf import ARMS, JOINT_NAMES
 
@@ -252,10 +252,3 @@ def test_the_garment_area_is_covered():
     # a smaller arm in the same mounts does not cover it, and the measure says so
     small = reachability(BimanualIK(RobotConfig(arm="ur5e")), step_m=0.2)
     assert small["required"] < 0.9 and len(small["unreached"]) > 0
-
-
-def test_bench_ik_reports():
-    out = bench_ik(grid_step_m=0.3, repeats=1)
-    assert out["warm_success_rate"] == 1.0 and out["grid_success_rate"] == 1.0
-    assert out["warm_iterations_per_solve"] < out["cold_iterations_per_solve"]
-    assert 0 < out["warm_ms_per_bimanual_solve"] < 50

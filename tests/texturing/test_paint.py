@@ -1,7 +1,5 @@
 """The procedural painter: each pattern draws what it says, at the scale it says, prints on the front only."""
 
-import time
-
 import numpy as np
 import pytest
 
@@ -177,14 +175,3 @@ def test_patterns_continue_across_the_seams(pattern, tshirt_mesh):
     texture = PAINTER.paint(describe(pattern, "vertical", palette=(NAVY, WHITE, RED), material="cotton"), 0, 512)
     view = CandidateView(texture, texture, np.ones((512, 512), bool), describe(pattern))
     assert HeuristicJudge().criteria(view, MeshSamples.of(tshirt_mesh))["seam"] > 90
-
-
-def test_fast_enough():
-    d = describe("plaid", palette=(NAVY, WHITE, RED), material="denim", motif="text")
-    PAINTER.paint(d, 0, 512)
-    times = []
-    for seed in range(5):
-        start = time.perf_counter()
-        PAINTER.paint(d, seed, 512)
-        times.append(time.perf_counter() - start)
-    assert np.median(times) < 0.1  # typically 10-20 ms; generous for a busy machine
