@@ -36,8 +36,11 @@ def _probed(bench: Callable[..., dict]) -> Callable[..., dict]:
     return run
 
 
+MESHES_PER_TEMPLATE = 40  # bench meshes: garments of each template
+
+
 @_probed
-def bench_meshes(per_template: int = 40, edge_length_m: float = MeshConfig.edge_length_m) -> dict:
+def bench_meshes(per_template: int = MESHES_PER_TEMPLATE, edge_length_m: float = MeshConfig.edge_length_m) -> dict:
     """Synthesis + validity of ``per_template`` garments of every template, in this one process (one core).
 
     ``meshes_per_second_per_core`` counts synthesis and checks, the work a simulator worker would redo; writing

@@ -99,7 +99,7 @@ def cmd_meshes(args: argparse.Namespace) -> int:
         template = load_template(_template_path(args.template))
     except TemplateError as exc:
         raise SystemExit(f"foldnet: {exc}") from None
-    config = MeshConfig(edge_length_m=args.edge_length) if args.edge_length else MeshConfig()
+    config = MeshConfig(edge_length_m=args.edge_length)
     out = Path(args.out)
     invalid = 0
     for index in tqdm(range(args.count), desc=template.name, unit="mesh"):
@@ -111,92 +111,68 @@ def cmd_meshes(args: argparse.Namespace) -> int:
     return 1 if invalid else 0
 
 
-def _providers(args: argparse.Namespace):
-    from stages.texturing.combine import Providers
-    from stages.texturing.providers import make_describer, make_judge, make_painter
-
-    def options(flag: str, text: str) -> dict:
-        try:
-            return json.loads(text)
-        except json.JSONDecodeError as error:
-            raise SystemExit(f"foldnet: --{flag}: not JSON ({error})") from None
-
-    try:
-        made = (
-            make_describer(args.describer, **options("describer-options", args.describer_options)),
-            make_painter(args.painter, **options("painter-options", args.painter_options)),
-            make_judge(args.judge, **options("judge-options", args.judge_options)),
-        )
-    except ValueError as error:
-        raise SystemExit(f"foldnet: {error}") from None
-    return Providers.with_offline_fallbacks(*made) if args.offline_fallbacks else Providers(*made)
-
-
 def cmd_garments(args: argparse.Namespace) -> int:
-    from stages.garments.generate import MeshSetRequest, generate_meshes
+    from stages.garments.generate import MeshSetRequest
     from stages.garments.template import TemplateError
     from stages.texturing.combine import TexturingConfig
-    from stages.texturing.generate import TexturingRequest, make_garments, make_texture_candidates
+    from stages.texturing.generate import textured_garments
+    from stages.texturing.providers import build_providers
     from storage import ArtifactStore
 
-    providers = _providers(args)
-    store = ArtifactStore(args.out)
     try:
-        meshes = generate_meshes(
-            store, MeshSetRequest(_template_path(args.template), count=args.count, seed=args.seed), progress=True
-        )
+        providers = build_providers(
+            args.describer, args.painter, args.judge, describer_options=args.describer_options,
+            painter_options=args.painter_options, judge_options=args.judge_options,
+            offline_fallbacks=args.offline_fallbacks, options_label="--{role}-options",
+        )  # fmt: skip
+    except ValueError as error:
+        raise SystemExit(f"foldnet: {error}") from None
+    store = ArtifactStore(args.out)
+    meshes = MeshSetRequest(_template_path(args.template), count=args.count, seed=args.seed)
+    try:
+        made = textured_garments(store, meshes, TexturingConfig(candidates=args.candidates), providers, progress=True)
     except TemplateError as exc:
         raise SystemExit(f"foldnet: {exc}") from None
-    config = TexturingConfig(candidates=args.candidates)
-    cands = make_texture_candidates(store, TexturingRequest(meshes.mesh_rows, config, args.seed), providers, True)
-    made = make_garments(store, cands.rows, meshes.mesh_rows, progress=True)
+    cands = made.candidates
     previews = Path(store.root) / "previews"
     previews.mkdir(exist_ok=True)
-    for name, png in (("candidates", cands.grid_png), ("garments", made.grid_png)):
+    for name, png in (("candidates", cands.grid_png), ("garments", made.garments.grid_png)):
         if png:
             (previews / f"{name}.png").write_bytes(png)
-    print(f"{len(made.rows)} textured garments of {args.template} in {store.root}/artifacts/garment "
+    print(f"{len(made.garments.rows)} textured garments of {args.template} in {store.root}/artifacts/garment "
           f"({len(cands.failures)} failed); previews in {previews}")  # fmt: skip
     for failure in cands.failures[:5]:
         print(f"  failed: {failure['error']}", file=sys.stderr)
     return 1 if cands.failures else 0
 
 
+def _default_image_size() -> str:
+    from stages.folding.demos import DemoConfig
+
+    return f"{DemoConfig.width_px}x{DemoConfig.height_px}"
+
+
 def _size(text: str) -> tuple[int, int]:
     try:
         width, height = (int(v) for v in text.lower().split("x"))
     except ValueError:
-        raise SystemExit(f"foldnet: --size {text!r}: expected WIDTHxHEIGHT, e.g. 224x224") from None
+        raise SystemExit(f"foldnet: --size {text!r}: expected WIDTHxHEIGHT, e.g. {_default_image_size()}") from None
     return width, height
-
-
-def textured_garments(
-    store, template_path: Path, count: int, seed: int, progress: bool = True, edge_length_m: float | None = None
-) -> list[tuple[str, str]]:
-    """(garment id, folder) of ``count`` textured garments of a template, made or found in ``store``."""
-    from stages.garments.generate import MeshSetRequest, generate_meshes
-    from stages.folding.demos import garment_folders
-    from stages.garments.mesh import MeshConfig
-    from stages.texturing.combine import Providers
-    from stages.texturing.generate import TexturingRequest, make_garments, make_texture_candidates
-
-    mesh_config = MeshConfig(edge_length_m=edge_length_m) if edge_length_m else MeshConfig()
-    request = MeshSetRequest(template_path, count=count, seed=seed, config=mesh_config)
-    meshes = generate_meshes(store, request, progress=progress)
-    cands = make_texture_candidates(store, TexturingRequest(meshes.mesh_rows, seed=seed), Providers(), progress)
-    made = make_garments(store, cands.rows, meshes.mesh_rows, progress=progress)
-    return garment_folders(store, made.rows)
 
 
 def cmd_demos(args: argparse.Namespace) -> int:
     from stages.datasets import validate_dataset
-    from stages.folding.demos import DemoConfig, DemoRequest, generate_demonstrations
+    from stages.folding.demos import DemoConfig, DemoRequest, garment_folders, generate_demonstrations
+    from stages.garments.generate import MeshSetRequest
+    from stages.garments.mesh import MeshConfig
+    from stages.texturing.generate import textured_garments
     from storage import ArtifactStore, resolve_data_root
 
     width, height = _size(args.size)
     store = ArtifactStore(resolve_data_root(args.data))
-    garments = textured_garments(store, _template_path(args.template), args.garments, args.seed,
-                                 edge_length_m=args.edge_length)  # fmt: skip
+    mesh_config = MeshConfig(edge_length_m=args.edge_length)
+    meshes = MeshSetRequest(_template_path(args.template), count=args.garments, seed=args.seed, config=mesh_config)
+    garments = garment_folders(store, textured_garments(store, meshes, progress=True).garments.rows)
     config = DemoConfig(mode=args.mode, strategy=args.strategy, width_px=width, height_px=height)
     request = DemoRequest(garments, args.count, config, args.seed, args.workers)
     summary = generate_demonstrations(Path(args.out), request, store, progress=True)
@@ -250,23 +226,22 @@ def cmd_lineage(args: argparse.Namespace) -> int:
 
 
 def cmd_bench(args: argparse.Namespace) -> int:
-    from foldnet import bench
+    from foldnet.bench import BENCHMARKS
 
-    runs = {
-        "meshes": lambda: bench.bench_meshes(per_template=args.count),
-        "sim": bench.bench_sim,
-        "render": bench.bench_render,
-        "garments": bench.bench_garments,
-        "demos": bench.bench_demos,
-        "ik": bench.bench_ik,
-        "writer": bench.bench_writer,
-    }
-    result = runs[args.target]()
+    result = BENCHMARKS[args.target](**({"per_template": args.count} if args.target == "meshes" else {}))
     print(json.dumps(result, indent=None if args.json else 2))
     return 0
 
 
 def build_parser() -> argparse.ArgumentParser:
+    # defaults shown in the help come from the configs that apply them (importing them takes a second or two)
+    from foldnet.bench import BENCHMARKS, MESHES_PER_TEMPLATE
+    from stages.garments.mesh import MeshConfig
+    from stages.simulation.env import SimConfig
+    from stages.texturing import providers
+    from stages.texturing.combine import TexturingConfig
+
+    edge_help = f"mesh edge length in metres (default {MeshConfig.edge_length_m})"
     parser = argparse.ArgumentParser(prog="foldnet", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
 
@@ -274,7 +249,7 @@ def build_parser() -> argparse.ArgumentParser:
     _data_flag(p)
     p.add_argument("--count", type=int, default=100, help="garments per template (default 100)")
     p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--edge-length", type=float, help="mesh edge length in metres (default 0.023)")
+    p.add_argument("--edge-length", type=float, help=edge_help)
     p.add_argument("--demos", type=int, default=2, help="demonstration episodes to attempt per template (0: none)")
     p.set_defaults(func=cmd_demo)
 
@@ -288,7 +263,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--count", type=int, default=10)
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--out", required=True, help="output folder (one sub-folder per garment)")
-    p.add_argument("--edge-length", type=float, help="mesh edge length in metres (default 0.023)")
+    p.add_argument("--edge-length", type=float, default=MeshConfig.edge_length_m, help=edge_help)
     p.set_defaults(func=cmd_meshes)
 
     p = sub.add_parser("garments", help="meshes -> K texture candidates -> judged, textured garments, no Dagster")
@@ -296,10 +271,12 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--count", type=int, default=10)
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--out", required=True, help="an artifact store folder: artifacts/, manifests/, previews/")
-    p.add_argument("--candidates", type=int, default=3, help="K candidate textures per mesh (default 3)")
-    p.add_argument("--describer", default="grammar", help="grammar | openai")
-    p.add_argument("--painter", default="procedural", help="procedural | diffusers | openai")
-    p.add_argument("--judge", default="heuristic", help="heuristic | openai | none (no filter: random pick)")
+    p.add_argument("--candidates", type=int, default=TexturingConfig.candidates,
+                   help="K candidate textures per mesh (default %(default)s)")  # fmt: skip
+    p.add_argument("--describer", default=providers.DEFAULT_DESCRIBER, help=" | ".join(providers.DESCRIBERS))
+    p.add_argument("--painter", default=providers.DEFAULT_PAINTER, help=" | ".join(providers.PAINTERS))
+    p.add_argument("--judge", default=providers.DEFAULT_JUDGE,
+                   help=f"{' | '.join(providers.JUDGES)} (none: no filter, a random pick)")  # fmt: skip
     for role in ("describer", "painter", "judge"):
         p.add_argument(f"--{role}-options", default="{}", help=f"JSON options of the {role} (endpoint, paths...)")
     p.add_argument("--offline-fallbacks", action="store_true", help="failing providers hand over to the offline ones")
@@ -314,9 +291,11 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--out", required=True, help="the dataset folder (created, or resumed)")
     p.add_argument("--garments", type=int, default=2, help="textured garments to spread episodes over")
-    p.add_argument("--size", default="224x224", help="head camera image size WIDTHxHEIGHT (default 224x224)")
+    p.add_argument("--size", default=_default_image_size(), help="head camera image size WIDTHxHEIGHT (default "
+                   "%(default)s)")  # fmt: skip
     p.add_argument("--workers", type=int, default=1, help="spawned worker processes (one per core)")
-    p.add_argument("--edge-length", type=float, help="mesh edge length of new garments, metres (default 0.023)")
+    p.add_argument("--edge-length", type=float, default=MeshConfig.edge_length_m,
+                   help="mesh edge length of new garments, metres (default %(default)s)")  # fmt: skip
     p.set_defaults(func=cmd_demos)
 
     p = sub.add_parser("sim", help="drop, drag or half-fold a garment in the cloth simulator; write the frames")
@@ -325,7 +304,8 @@ def build_parser() -> argparse.ArgumentParser:
     source.add_argument("--template", help="template name or .yaml path: simulate a freshly sampled garment")
     p.add_argument("--motion", choices=["drop", "drag", "fold"], default="drop")
     p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--steps", type=int, default=40, help="settling steps after a drop (0.05 s each)")
+    step_s = SimConfig().control_dt_s
+    p.add_argument("--steps", type=int, default=40, help=f"settling steps after a drop ({step_s} s each)")
     p.add_argument("--no-self-collision", action="store_true")
     p.add_argument("--out", required=True)
     p.set_defaults(func=cmd_sim)
@@ -336,9 +316,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=cmd_lineage)
 
     p = sub.add_parser("bench", help="benchmarks, printed as JSON")
-    p.add_argument("target", choices=["meshes", "sim", "render", "garments", "demos", "ik", "writer"])
+    p.add_argument("target", choices=list(BENCHMARKS))
     p.add_argument("--json", action="store_true", help="one JSON object on one line")
-    p.add_argument("--count", type=int, default=40, help="garments per template (meshes)")
+    p.add_argument("--count", type=int, default=MESHES_PER_TEMPLATE, help="garments per template (meshes)")
     p.set_defaults(func=cmd_bench)
     return parser
 

@@ -107,3 +107,20 @@ def test_garments_command_without_dagster(tmp_path, capsys):
         main(argv + ["--judge", "gpt"])
     with pytest.raises(SystemExit, match="--painter-options: not JSON"):
         main(argv + ["--painter-options", "{"])
+
+
+def test_flag_defaults_are_the_configs():
+    from foldnet.cli import build_parser
+    from stages.folding.demos import DemoConfig
+    from stages.garments.mesh import MeshConfig
+    from stages.texturing.combine import Providers, TexturingConfig
+    from stages.texturing.providers import build_providers
+
+    parser = build_parser()
+    meshes = parser.parse_args(["meshes", "--template", "vest", "--out", "x"])
+    demos = parser.parse_args(["demos", "--template", "vest", "--out", "x"])
+    garments = parser.parse_args(["garments", "--template", "vest", "--out", "x"])
+    assert meshes.edge_length == demos.edge_length == MeshConfig().edge_length_m
+    assert demos.size == f"{DemoConfig().width_px}x{DemoConfig().height_px}"
+    assert garments.candidates == TexturingConfig().candidates
+    assert build_providers(garments.describer, garments.painter, garments.judge).names() == Providers().names()

@@ -8,6 +8,8 @@ import sys
 import time
 from pathlib import Path
 
+import pytest
+
 REPO = Path(__file__).resolve().parent.parent
 
 
@@ -45,6 +47,7 @@ def _wait(condition, timeout_s: float) -> bool:
     return condition()
 
 
+@pytest.mark.slow  # 20-55 s on the 2-core VM, nearly all of it Dagster starting its webserver and code server
 def test_ui_stopped_by_sigterm_leaves_nothing_running(tmp_path):
     port = _free_port()
     env = {k: v for k, v in os.environ.items() if k != "DAGSTER_HOME"} | {"FOLDNET_DATA": str(tmp_path / "data")}
