@@ -4,7 +4,6 @@ Resources import no asset module: the asset modules import them."""
 
 from __future__ import annotations
 
-import json
 import os
 from pathlib import Path
 
@@ -12,7 +11,7 @@ import dagster as dg
 
 from stages.garments import DEFAULT_TEMPLATES_DIR
 from stages.texturing.combine import Providers
-from stages.texturing.providers import make_describer, make_judge, make_painter
+from stages.texturing.providers import DEFAULT_DESCRIBER, DEFAULT_JUDGE, DEFAULT_PAINTER, build_providers
 from storage import ArtifactStore, resolve_data_root
 
 TEMPLATES_ENV = "FOLDNET_TEMPLATES"
@@ -51,27 +50,21 @@ class TexturingProvidersResource(dg.ConfigurableResource):
     Keys never go here: networked providers name the environment variable that holds theirs.
     """
 
-    describer: str = "grammar"  # grammar | openai
+    describer: str = DEFAULT_DESCRIBER  # grammar | openai
     describer_options_json: str = "{}"
-    painter: str = "procedural"  # procedural | diffusers | openai
+    painter: str = DEFAULT_PAINTER  # procedural | diffusers | openai
     painter_options_json: str = "{}"
-    judge: str = "heuristic"  # heuristic | openai | none (the "w/o filter" ablation)
+    judge: str = DEFAULT_JUDGE  # heuristic | openai | none (the "w/o filter" ablation)
     judge_options_json: str = "{}"
     offline_fallbacks: bool = False  # a failing provider hands over to the offline one instead of failing the mesh
 
     def providers(self) -> Providers:
-        def options(field: str) -> dict:
-            try:
-                return json.loads(getattr(self, field))
-            except json.JSONDecodeError as error:
-                raise ValueError(f"texturing resource, {field}: not JSON ({error})") from None
-
-        made = (
-            make_describer(self.describer, **options("describer_options_json")),
-            make_painter(self.painter, **options("painter_options_json")),
-            make_judge(self.judge, **options("judge_options_json")),
-        )
-        return Providers.with_offline_fallbacks(*made) if self.offline_fallbacks else Providers(*made)
+        return build_providers(
+            self.describer, self.painter, self.judge,
+            describer_options=self.describer_options_json, painter_options=self.painter_options_json,
+            judge_options=self.judge_options_json, offline_fallbacks=self.offline_fallbacks,
+            options_label="texturing resource, {role}_options_json",
+        )  # fmt: skip
 
 
 def default_resources(data_root: str | None = None, templates_dir: str | None = None) -> dict:
