@@ -124,6 +124,13 @@ def normalize_features(features: Mapping[str, Mapping[str, Any]]) -> Features:
     return out
 
 
+def _feature_difference(stored: list[str], given: list[str]) -> str:
+    """What differs between a dataset's features and those a writer was given, feature by feature."""
+    missing = [f"feature {k!r} missing (the writer was given it)" for k in given if k not in stored]
+    extra = [f"feature {k!r} not given to the writer" for k in stored if k not in given]
+    return "; ".join(missing + extra) or f"features in the order {stored}, the writer was given {given}"
+
+
 def _is_shape(shape: object) -> bool:
     return isinstance(shape, (list, tuple)) and all(isinstance(n, int) and n > 0 for n in shape)
 
@@ -578,7 +585,8 @@ class LeRobotWriter:
                 raise DatasetError(f"{where}: {key} is {info.get(key)!r}, the writer was given {mine!r}")
         stored = {k: ft for k, ft in info["features"].items() if k not in DEFAULT_FEATURES}
         if list(stored) != list(user):
-            raise DatasetError(f"{where}: features {list(stored)}, the writer was given {list(user)}")
+            raise DatasetError(f"{where}: {_feature_difference(list(stored), list(user))}; a dataset keeps the "
+                               f"features it was started with: write to a new folder or delete this one")  # fmt: skip
         for name, ft in user.items():
             old = stored[name]
             same_shape = ft["shape"] == old["shape"] or (ft["dtype"] == "video" and ft["shape"] is None)

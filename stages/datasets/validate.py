@@ -6,7 +6,8 @@ files, every parquet has exactly the declared columns and types, the index colum
 (``timestamp == float32(frame_index / fps)`` exactly, frame_index 0..T-1, episode_index constant and episodes
 numbered 0..N-1, a contiguous global index, valid task indices), every video decodes to as many frames as its
 parquet has rows, at the declared size and at times ``i / fps``, and statistics exist for every feature and
-episode.
+episode. A vector feature's names, when given, name each of its numbers; ``observation.environment_state`` (optional:
+older FoldNet datasets have none) must be float32 xyz triples.
 """
 
 from __future__ import annotations
@@ -42,6 +43,9 @@ INFO_KEYS = (
 VIDEO_INFO_KEYS = ("video.fps", "video.height", "video.width", "video.codec", "video.pix_fmt",
                    "video.is_depth_map", "has_audio")  # fmt: skip
 TIME_TOLERANCE_S = 1e-4  # LeRobot's default tolerance between a requested timestamp and a decoded frame's
+#: LeRobot's key for low-dimensional environment state: in FoldNet's datasets the garment's keypoints, xyz each
+#: (stages/folding/observation.py)
+ENVIRONMENT_STATE_KEY = "observation.environment_state"
 
 
 def validate_dataset(root: Path | str, *, videos: bool = True) -> list[str]:
@@ -146,6 +150,10 @@ def _check_info(info: dict[str, Any], problems: list[str]) -> bool:
             except (TypeError, ValueError, IndexError):
                 problems.append(f"{where}: features.{name}: unsupported dtype/shape {ft['dtype']!r} {ft['shape']}")
                 ok = False
+                continue
+            _check_vector_names(name, ft, problems)
+    if isinstance(features.get(ENVIRONMENT_STATE_KEY), dict):
+        _check_environment_state(features[ENVIRONMENT_STATE_KEY], problems)
     for name, default in DEFAULT_FEATURES.items():
         ft = features.get(name)
         if not isinstance(ft, dict) or ft.get("dtype") != default["dtype"] or list(ft.get("shape", [])) != [1]:
@@ -155,6 +163,24 @@ def _check_info(info: dict[str, Any], problems: list[str]) -> bool:
         problems.append(f"{where}: video_path is {info['video_path']!r} but there are video features")
         ok = False
     return ok
+
+
+def _check_vector_names(name: str, ft: Mapping[str, Any], problems: list[str]) -> None:
+    """A vector feature's names, when it has a list of them, name each number (LeRobot's per-dimension names)."""
+    names, size = ft["names"], ft["shape"][0]
+    if isinstance(names, list) and list(ft["shape"]) != [1] and len(names) != size:
+        problems.append(f"meta/info.json: features.{name}: {len(names)} names for shape {ft['shape']}")
+
+
+def _check_environment_state(ft: Mapping[str, Any], problems: list[str]) -> None:
+    """xyz per keypoint: float32 of shape [3K], K >= 1, a name per number."""
+    size = ft["shape"][0] if isinstance(ft.get("shape"), list) and len(ft["shape"]) == 1 else None
+    if ft.get("dtype") != "float32" or not isinstance(size, int) or size < 3 or size % 3:
+        problems.append(f"meta/info.json: features.{ENVIRONMENT_STATE_KEY} must be float32 of shape [3K] (xyz of K "
+                        f"keypoints), got {ft.get('dtype')!r} {ft.get('shape')}")  # fmt: skip
+    elif not isinstance(ft.get("names"), list):
+        problems.append(f"meta/info.json: features.{ENVIRONMENT_STATE_KEY} needs a name per number, got "
+                        f"{ft.get('names')!r}")  # fmt: skip
 
 
 def _check_video_feature(info: Mapping[str, Any], name: str, ft: Mapping[str, Any], problems: list[str]) -> bool:

@@ -350,6 +350,37 @@ def test_reopening_with_other_settings_is_refused(copy):
             LeRobotWriter(copy, FPS, FEATURES, "foldnet_bimanual", video_codec="av1")
 
 
+def test_reopening_with_other_features_names_the_file_and_the_feature(copy):
+    """An older dataset (here: without a feature the writer now writes) is refused with what differs, not a crash."""
+    newer = FEATURES | {"observation.environment_state": {"dtype": "float32", "shape": [3]}}
+    with pytest.raises(DatasetError, match=r"meta/info.json: feature 'observation.environment_state' missing.*"
+                                           r"write to a new folder or delete this one"):  # fmt: skip
+        LeRobotWriter(copy, FPS, newer, "foldnet_bimanual")
+    older = {k: ft for k, ft in FEATURES.items() if k != "weight"}
+    with pytest.raises(DatasetError, match="feature 'weight' not given to the writer"):
+        LeRobotWriter(copy, FPS, older, "foldnet_bimanual")
+    with pytest.raises(DatasetError, match="features in the order"):
+        LeRobotWriter(copy, FPS, dict(reversed(FEATURES.items())), "foldnet_bimanual")
+    assert validate_dataset(copy) == []  # refused before anything was touched
+
+
+def test_the_environment_state_is_optional_but_checked_when_present(tmp_path):
+    """Datasets with and without observation.environment_state validate; a malformed one is reported."""
+    key, names = "observation.environment_state", ["crotch.x", "crotch.y", "crotch.z", "waist_front.x"]
+    features = {k: ft for k, ft in FEATURES.items() if k != HEAD}
+    for size, problem in ((3, None), (4, "must be float32 of shape [3K]")):
+        root = tmp_path / str(size)
+        frames, _ = episode(0, 5)
+        frames[key] = np.zeros((5, size), np.float32)
+        spec = {"dtype": "float32", "shape": [size], "names": names[:size]}
+        with LeRobotWriter(root, FPS, features | {key: spec}, "r") as writer:
+            writer.add_episode(frames, {}, "t")
+        problems = validate_dataset(root)
+        assert problems == [] if problem is None else any(problem in p and key in p for p in problems), problems
+    edit_json(root / "meta/info.json", lambda info: info["features"][key].update(names=names[:2]))
+    assert any(f"features.{key}: 2 names for shape [4]" in p for p in validate_dataset(root))
+
+
 # ---------------------------------------------------------------------------------------------- bad input
 
 
