@@ -20,7 +20,7 @@ import numpy as np
 from pydantic_core import to_jsonable_python
 from tqdm import tqdm
 
-from stages.datasets import EpisodeFormat, LeRobotWriter, PreparedEpisode
+from stages.datasets import EpisodeFormat, EpisodeInfo, LeRobotWriter, PreparedEpisode
 from stages.garments.io import load_garment
 from stages.rendering import GripperPose, Renderer, Scene, rasterize_in_calling_thread
 from stages.robot import JOINT_NAMES, BimanualIK
@@ -151,8 +151,10 @@ def demo_worker(task: EpisodeTask) -> EpisodeOutcome:
         }  # fmt: skip
         prepared = task.format.prepare(columns, {VIDEO_KEY: video}, task_text(garment.category, episode.strategy))
     return EpisodeOutcome(
-        task, success, distance, episode.length, episode.failures, episode.flipped, episode.completed, ik_failures,
-        prepared, time.perf_counter() - start, garment.template, garment.category, episode.strategy,
+        task=task, success=success, distance_m=distance, length=episode.length, failures=episode.failures,
+        flipped=episode.flipped, completed=episode.completed, ik_failures=ik_failures, prepared=prepared,
+        seconds=time.perf_counter() - start, template=garment.template, category=garment.category,
+        strategy=episode.strategy,
     )  # fmt: skip
 
 
@@ -216,7 +218,11 @@ class DemoSummary:
 DEMOS_STAGE = "folding.demonstrations"
 
 
-def _episode_row(aid, outcome: EpisodeOutcome, info, params, root, partition, run_id, store: ArtifactStore) -> dict:
+def _episode_row(
+    *, aid: str, outcome: EpisodeOutcome, info: EpisodeInfo, params: dict, root: Path, partition: str | None,
+    run_id: str | None, store: ArtifactStore,
+) -> dict:  # fmt: skip
+    """The ``demonstrations`` manifest row of a kept episode, committed to the dataset at ``root`` as ``info``."""
     digest, size = content_hash(store.fs, str(info.data_path))
     video = str(next(iter(info.video_paths.values())))
     task = outcome.task
@@ -232,7 +238,7 @@ def _episode_row(aid, outcome: EpisodeOutcome, info, params, root, partition, ru
     }  # fmt: skip
 
 
-def _failed_row(aid: str, outcome: EpisodeOutcome, partition, run_id) -> dict:
+def _failed_row(aid: str, outcome: EpisodeOutcome, partition: str | None, run_id: str | None) -> dict:
     if not np.isfinite(outcome.distance_m):
         why = "the simulation (of the episode or of its mesh_gt) blew up"
     elif not outcome.completed:
@@ -300,7 +306,9 @@ def generate_demonstrations(
                 info = writer.add_prepared(outcome.prepared)
                 kept += 1
                 if store is not None:
-                    store.manifest("demonstrations").append([_episode_row(aid, outcome, info, params, root, partition, run_id, store)])
+                    row = _episode_row(aid=aid, outcome=outcome, info=info, params=params, root=root,
+                                       partition=partition, run_id=run_id, store=store)  # fmt: skip
+                    store.manifest("demonstrations").append([row])
             elif store is not None:
                 store.manifest("failures").append([_failed_row(aid, outcome, partition, run_id)])
             records.append({

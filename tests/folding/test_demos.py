@@ -3,12 +3,14 @@
 import numpy as np
 import pytest
 
-from foldnet.cli import textured_garments
 from stages.datasets import load_episode, validate_dataset
-from stages.folding.demos import DemoConfig, DemoRequest, generate_demonstrations
+from stages.folding.demos import DemoConfig, DemoRequest, garment_folders, generate_demonstrations
 from stages.garments import DEFAULT_TEMPLATES_DIR
+from stages.garments.generate import MeshSetRequest
+from stages.garments.mesh import MeshConfig
 from stages.robot import BimanualIK
 from stages.simulation.env import ResetOptions
+from stages.texturing.generate import textured_garments
 from storage import ArtifactStore, lineage
 
 SMALL = DemoConfig(width_px=64, height_px=48, reset=ResetOptions(perfect=True))  # flat starts: success by construction
@@ -17,8 +19,8 @@ SMALL = DemoConfig(width_px=64, height_px=48, reset=ResetOptions(perfect=True)) 
 @pytest.fixture(scope="module")
 def store_and_garments(tmp_path_factory):
     store = ArtifactStore(tmp_path_factory.mktemp("store"))
-    garments = textured_garments(store, DEFAULT_TEMPLATES_DIR / "vest.yaml", 1, 0, progress=False, edge_length_m=0.045)
-    return store, garments
+    meshes = MeshSetRequest(DEFAULT_TEMPLATES_DIR / "vest.yaml", count=1, config=MeshConfig(edge_length_m=0.045))
+    return store, garment_folders(store, textured_garments(store, meshes).garments.rows)
 
 
 def test_episodes_dataset_manifest_and_resume(store_and_garments, tmp_path):
