@@ -6,6 +6,7 @@ Frame: metres, z up, the table is the plane z = 0, the garment starts centred at
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field
@@ -20,9 +21,18 @@ from .grippers import HOME_M, Gripper, GripperConfig, grasp_succeeded, vertices_
 from .material import ClothMaterial, MaterialRanges
 from .topology import ClothTopology, build_topology
 
+if TYPE_CHECKING:
+    from .solver import StepParams
 
 _UNKNOWN_MOTION_M = 0.05  # assumed cloth travel per step before the first step has been measured
-_STILL = 0.1  # a vertex that moved less than this many thicknesses since its last collision search is still
+# how far a vertex may be off its expected travel (none) in the first step: the assumed travel, and half again as
+# a measured travel's estimate may be off by half of it
+_UNKNOWN_UNCERTAINTY_M = 1.5 * _UNKNOWN_MOTION_M
+_STILL_THICKNESSES = 0.1  # a vertex that moved less than this since its last collision search is still
+# Collision searches: as often as the motion needs, about once per this many thicknesses of the fastest free
+# vertex's travel in the last step (the margin a search keeps beyond the contact distance), at most
+# `collision_detections` times a step (faster motion: the search's travel estimates cover it)
+_SEARCH_TRAVEL_THICKNESSES = 0.5
 
 
 class SimConfig(BaseModel):
@@ -102,6 +112,7 @@ class ClothEnv:
         self.time_s = 0.0
         self.simulated_steps = 0  # control steps the solver ran (a sleeping garment's are skipped), since creation
         self._last_motion_m = _UNKNOWN_MOTION_M
+        self._step_params: StepParams | None = None  # built at reset
 
     # ---- episode -------------------------------------------------------------------------------------------
     def reset(self, garment: GarmentMesh, seed: int, options: ResetOptions = ResetOptions()) -> Observation:
@@ -121,9 +132,10 @@ class ClothEnv:
         m = self.material
         self.solver.load(topology, positions, m.mass_per_area_kg_m2, m.stretch_compliance_m_per_n,
                          m.bend_compliance_m_per_n)  # fmt: skip
+        self._step_params = self._make_step_params(topology)
         self.time_s = 0.0
         self._last_motion_m = _UNKNOWN_MOTION_M
-        self.solver.assume_motion(1.5 * _UNKNOWN_MOTION_M)
+        self.solver.assume_motion(_UNKNOWN_UNCERTAINTY_M)
         for g in self.grippers.values():
             g.closed, g.grasped = False, np.zeros(0, dtype=np.int64)
             g.position = np.array(HOME_M)
@@ -203,23 +215,31 @@ class ClothEnv:
             offsets[ids] = x[ids] - tip
         self.solver.set_grasp(grasped_by, offsets)
 
+    def _make_step_params(self, topology: ClothTopology) -> StepParams:
+        """What every step of this episode depends on: the config, the material, the garment."""
+        from .solver import StepParams  # after ti.init
+
+        cfg, m = self.config, self.material
+        dt_s = cfg.control_dt_s / cfg.substeps
+        return StepParams(
+            dt_s=dt_s, substeps=cfg.substeps, damping_factor=float(np.exp(-m.damping_per_s * dt_s)),
+            gravity_m_s2=cfg.gravity_m_s2, thickness_m=m.thickness_m, self_collision=cfg.self_collision,
+            mu_static=m.friction_static, mu_dynamic=m.friction_dynamic, mu_cloth=m.friction_cloth,
+            cell_m=topology.max_edge_m, still_m=_STILL_THICKNESSES * m.thickness_m,
+        )  # fmt: skip
+
     def _advance(self, starts: dict[str, np.ndarray], ends: dict[str, np.ndarray], steps: int = 1) -> None:
         cfg, m = self.config, self.material
-        dt = cfg.control_dt_s / cfg.substeps
-        damping = float(np.exp(-m.damping_per_s * dt))
-        edge = self._topology(self.garment).max_edge_m
+        spacing_m = _SEARCH_TRAVEL_THICKNESSES * m.thickness_m
         for _ in range(steps):
             if self.asleep():
                 self.solver.hold_still()
                 self.time_s += cfg.control_dt_s
                 continue
-            # Search as often as the motion needs: about once per half thickness of the fastest free vertex's
-            # travel in the last step, at most `collision_detections` times per step.
-            searches = int(np.clip(np.ceil(self._last_motion_m / (0.5 * m.thickness_m)), 1, cfg.collision_detections))
+            searches = int(np.clip(np.ceil(self._last_motion_m / spacing_m), 1, cfg.collision_detections))
             self._last_motion_m = self.solver.step(
-                (starts["left"], starts["right"]), (ends["left"], ends["right"]), dt, cfg.substeps, searches, damping,
-                cfg.gravity_m_s2, m.thickness_m, cfg.self_collision, m.friction_static, m.friction_dynamic,
-                m.friction_cloth, edge, _STILL * m.thickness_m,
+                self._step_params, starts=(starts["left"], starts["right"]), ends=(ends["left"], ends["right"]),
+                searches=searches,
             )
             self.time_s += cfg.control_dt_s
             self.simulated_steps += 1

@@ -15,6 +15,8 @@ Serial loops also make runs on the CPU exactly reproducible for a seed.
 # No `from __future__ import annotations`: Taichi reads kernel annotations at runtime.
 
 import os
+from dataclasses import dataclass
+from typing import Callable, NamedTuple
 
 import numpy as np
 import taichi as ti
@@ -37,6 +39,22 @@ _EPS = 1e-9
 # a still vertex's candidates whose nearest face points are closer than this (in thicknesses) push it alike
 _SAME_POINT = 0.1
 _MAX_FACE_CELLS = 8  # how far a face's search reaches per axis, in search cells (near its rest size: 4 at most)
+# Collision tolerances. No pair farther than this from a face's plane is a candidate: it bounds a face's search when
+# the travel estimates are large (fast grippers, a blown-up step)
+MAX_REACH_M = 0.03
+# a vertex's expected travel until the next search, and how far it may be off that on each side, are capped at these
+# shares of the max reach: its path box is at most the max reach wide per axis
+_MAX_TRAVEL_REACH, _MAX_GROW_REACH = 0.5, 0.25
+_MIN_CELL_REACH = 0.5  # the search cell is at least this share of the max reach: a path box spans at most 3 per axis
+# a pair is searched for at least this many thicknesses from the face's plane: half a thickness beyond the contact
+# distance, for what the travel estimates miss
+_MIN_REACH_THICKNESSES = 1.5
+# a vertex counts as over a face up to this margin beyond its edges (barycentric: all coordinates above minus this,
+# the face scaled by 1 + 3 x 0.05 about its centre), so that one sliding across an edge between searches keeps a
+# contact; the scaled face's box is at most _FACE_BOX_SLACK of the face's largest extent larger on each side
+_BARY_MARGIN = 0.05
+_FACE_BOX_SLACK = 2 * _BARY_MARGIN
+_TRAVEL_UNCERTAINTY = 0.5  # a travel estimate (the last step's, a gripper's) may be off by this share of the travel
 
 vec3 = ti.types.vector(3, ti.f32)
 
@@ -76,6 +94,36 @@ def _barycentric(p, a, b, c):
         w = (d00 * d21 - d01 * d20) / den
         out = ti.Vector([1.0 - v - w, v, w])
     return out
+
+
+@dataclass(frozen=True)
+class StepParams:
+    """What a control step depends on besides the grippers' motion: fixed by the config, the material and the
+    garment, so built once per reset, and passed by name (two swapped floats would silently change the physics)."""
+
+    dt_s: float  # one substep's
+    substeps: int  # per control step
+    damping_factor: float  # the share of a free vertex's velocity kept per substep
+    gravity_m_s2: float
+    thickness_m: float  # collision distance between cloth surfaces (the table's: half of it)
+    self_collision: bool
+    mu_static: float  # table friction
+    mu_dynamic: float
+    mu_cloth: float  # cloth-on-cloth friction
+    cell_m: float  # the collision search's cell: at least a face's longest edge
+    still_m: float  # a vertex that may have moved less than this since it was last active keeps its pairs
+    max_reach_m: float = MAX_REACH_M
+
+
+class _Phases(NamedTuple):
+    """A control step's phases: ti.funcs inlined into one kernel, or kernels of their own."""
+
+    one_kernel: bool
+    begin_step: Callable
+    mark_active: Callable
+    find_candidates: Callable
+    substep: Callable
+    end_step: Callable
 
 
 @ti.data_oriented
@@ -141,6 +189,10 @@ class ClothSolver:
         self.grid_reach = ti.Vector.field(3, ti.f32, 2)  # per axis: the widest path box of an active vertex, of a still one
         self.n_vertices = 0
         self.n_faces = 0
+        self._phase_funcs = _Phases(True, self._begin_step, self._mark_active, self._find_candidates, self._substep,
+                                    self._end_step)  # fmt: skip
+        self._phase_kernels = _Phases(False, self._begin_step_kernel, self._mark_active_kernel,
+                                      self._find_candidates_kernel, self._substep_kernel, self._end_step_kernel)
 
     # ---- loading -------------------------------------------------------------------------------------------
     def load(self, topology: ClothTopology, positions: np.ndarray, mass_per_area: float,
@@ -222,97 +274,99 @@ class ClothSolver:
             self.w[i] = self.inv_mass[i] if self.grasped_by[i] < 0 else 0.0
 
     # ---- one control step ----------------------------------------------------------------------------------
-    def step(self, starts: tuple[np.ndarray, np.ndarray], ends: tuple[np.ndarray, np.ndarray], dt: float,
-             substeps: int, searches: int, damping_factor: float, gravity: float, thickness: float,
-             self_collision: bool, mu_static: float, mu_dynamic: float, mu_cloth: float, cell: float, still: float,
-             max_reach: float = 0.03) -> float:  # fmt: skip
-        """``substeps`` substeps while the grippers move from ``starts`` to ``ends`` (left, right), with
+    def step(self, params: StepParams, *, starts: tuple[np.ndarray, np.ndarray],
+             ends: tuple[np.ndarray, np.ndarray], searches: int) -> float:  # fmt: skip
+        """``params.substeps`` substeps while the grippers move from ``starts`` to ``ends`` (left, right), with
         ``searches`` collision candidate searches spread over them; returns the largest travel of a free vertex.
 
-        Candidates: see :meth:`_find_candidates`; ``cell`` at least a face's size, vertices that may have moved
-        less than ``still`` since they were last active keep their pairs with faces that are still too. On the
-        CPU the whole step is one kernel launch (a launch costs about as much as a substep's work).
+        Candidates: see :meth:`_find_candidates`. On the CPU the whole step is one kernel launch (a launch costs
+        about as much as a substep's work); elsewhere a kernel per phase (:meth:`_control_step` drives both).
         """
-        every = max(1, substeps // searches)
-        cell = max(cell, 0.5 * max_reach)  # the unit of the grid's cells and of a face's longest search
-        args = (self.n_vertices, self.n_faces, dt, substeps, every, damping_factor, gravity, *starts, *ends,
-                thickness, bool(self_collision), mu_static, mu_dynamic, mu_cloth, cell, still, max_reach)  # fmt: skip
+        p = params
+        arguments = dict(
+            n=self.n_vertices, n_faces=self.n_faces, every=max(1, p.substeps // searches),
+            left0=starts[0], right0=starts[1], left1=ends[0], right1=ends[1],
+            dt_s=p.dt_s, substeps=p.substeps, damping_factor=p.damping_factor, gravity_m_s2=p.gravity_m_s2,
+            thickness_m=p.thickness_m, self_collision=bool(p.self_collision), mu_static=p.mu_static,
+            mu_dynamic=p.mu_dynamic, mu_cloth=p.mu_cloth, cell_m=max(p.cell_m, _MIN_CELL_REACH * p.max_reach_m),
+            still_m=p.still_m, max_reach_m=p.max_reach_m,
+        )  # fmt: skip
         if _SERIAL:
-            return self._step_serial(*args)
-        return self._step_parallel(*args)
+            return self._step_serial(**arguments)
+        return self._control_step(phases=self._phase_kernels, **arguments)
 
     @ti.kernel
-    def _step_serial(self, n: ti.i32, n_faces: ti.i32, dt: ti.f32, substeps: ti.i32, every: ti.i32,
-                     damping_factor: ti.f32, gravity: ti.f32, left0: vec3, right0: vec3, left1: vec3, right1: vec3,
-                     thickness: ti.f32, self_collision: ti.template(), mu_static: ti.f32, mu_dynamic: ti.f32,
-                     mu_cloth: ti.f32, cell: ti.f32, still: ti.f32, max_reach: ti.f32) -> ti.f32:  # fmt: skip
-        self._begin_step(n, left1 - left0, right1 - right0, dt)
-        ti.loop_config(serialize=True)
+    def _step_serial(self, n: ti.i32, n_faces: ti.i32, every: ti.i32, left0: vec3, right0: vec3, left1: vec3,
+                     right1: vec3, dt_s: ti.f32, substeps: ti.i32, damping_factor: ti.f32, gravity_m_s2: ti.f32,
+                     thickness_m: ti.f32, self_collision: ti.template(), mu_static: ti.f32, mu_dynamic: ti.f32,
+                     mu_cloth: ti.f32, cell_m: ti.f32, still_m: ti.f32, max_reach_m: ti.f32) -> ti.f32:  # fmt: skip
+        return self._control_step(
+            phases=self._phase_funcs, n=n, n_faces=n_faces, every=every, left0=left0, right0=right0, left1=left1,
+            right1=right1, dt_s=dt_s, substeps=substeps, damping_factor=damping_factor, gravity_m_s2=gravity_m_s2,
+            thickness_m=thickness_m, self_collision=self_collision, mu_static=mu_static, mu_dynamic=mu_dynamic,
+            mu_cloth=mu_cloth, cell_m=cell_m, still_m=still_m, max_reach_m=max_reach_m,
+        )  # fmt: skip
+
+    @ti.pyfunc
+    def _control_step(self, phases: ti.template(), n, n_faces, every, left0, right0, left1, right1, dt_s, substeps,
+                      damping_factor, gravity_m_s2, thickness_m, self_collision: ti.template(), mu_static, mu_dynamic,
+                      mu_cloth, cell_m, still_m, max_reach_m):  # fmt: skip
+        """A control step's substeps and searches, searched every ``every`` substeps (the spacing kept across
+        steps). Written once for both paths: compiled into one kernel with the phases' ti.funcs, or run in Python
+        with a kernel per phase, so that each phase's loops are a kernel's outermost loops and run in parallel."""
+        phases.begin_step(n=n, left_travel=left1 - left0, right_travel=right1 - right0, dt_s=dt_s)
+        since = self.since_search[None]
+        if ti.static(phases.one_kernel):
+            ti.loop_config(serialize=True)  # the substeps in order (a kernel's outermost loop would run in parallel)
         for s in range(substeps):
             if ti.static(self_collision):
-                if self.since_search[None] >= every:
-                    self.since_search[None] = 0
-                    if self._mark_active(n, every / substeps, every * dt, still, 0.5 * max_reach,
-                                         0.25 * max_reach) > 0:  # fmt: skip
-                        self._find_candidates(n, n_faces, cell, thickness, max_reach)
-                self.since_search[None] += 1
-            u = (s + 1) / substeps
-            self._substep(n, dt, damping_factor, gravity, left0 + u * (left1 - left0), right0 + u * (right1 - right0),
-                          thickness, self_collision, mu_static, mu_dynamic, mu_cloth)  # fmt: skip
-        largest = self._end_step(n)
-        return largest
-
-    def _step_parallel(self, n, n_faces, dt, substeps, every, damping_factor, gravity, left0, right0, left1, right1,
-                       thickness, self_collision, mu_static, mu_dynamic, mu_cloth, cell, still,
-                       max_reach) -> float:  # fmt: skip
-        """The same as :meth:`_step_serial`, one kernel per phase so that each phase's loops run in parallel."""
-        self._begin_step_kernel(n, left1 - left0, right1 - right0, dt)
-        since = self.since_search[None]
-        for s in range(substeps):
-            if self_collision:
                 if since >= every:
                     since = 0
-                    if self._mark_active_kernel(n, every / substeps, every * dt, still, 0.5 * max_reach,
-                                                0.25 * max_reach) > 0:  # fmt: skip
-                        self._find_candidates_kernel(n, n_faces, cell, thickness, max_reach)
+                    active = phases.mark_active(n=n, fraction=every / substeps, interval_s=every * dt_s,
+                                                still_m=still_m, max_travel_m=_MAX_TRAVEL_REACH * max_reach_m,
+                                                max_grow_m=_MAX_GROW_REACH * max_reach_m)  # fmt: skip
+                    if active > 0:
+                        phases.find_candidates(n=n, n_faces=n_faces, cell_m=cell_m, thickness_m=thickness_m,
+                                               max_reach_m=max_reach_m)  # fmt: skip
                 since += 1
             u = (s + 1) / substeps
-            self._substep_kernel(n, dt, damping_factor, gravity, left0 + u * (left1 - left0),
-                                 right0 + u * (right1 - right0), thickness, self_collision, mu_static, mu_dynamic,
-                                 mu_cloth)  # fmt: skip
+            phases.substep(n=n, dt_s=dt_s, damping_factor=damping_factor, gravity_m_s2=gravity_m_s2,
+                           left=left0 + u * (left1 - left0), right=right0 + u * (right1 - right0),
+                           thickness_m=thickness_m, self_collision=self_collision, mu_static=mu_static,
+                           mu_dynamic=mu_dynamic, mu_cloth=mu_cloth)  # fmt: skip
         self.since_search[None] = since
-        return self._end_step_kernel(n)
+        return phases.end_step(n=n)
 
     @ti.kernel
-    def _begin_step_kernel(self, n: ti.i32, left_travel: vec3, right_travel: vec3, dt: ti.f32):
-        self._begin_step(n, left_travel, right_travel, dt)
+    def _begin_step_kernel(self, n: ti.i32, left_travel: vec3, right_travel: vec3, dt_s: ti.f32):
+        self._begin_step(n=n, left_travel=left_travel, right_travel=right_travel, dt_s=dt_s)
 
     @ti.kernel
-    def _mark_active_kernel(self, n: ti.i32, fraction: ti.f32, interval: ti.f32, still: ti.f32, max_travel: ti.f32,
-                            max_grow: ti.f32) -> ti.i32:  # fmt: skip
-        active = self._mark_active(n, fraction, interval, still, max_travel, max_grow)
-        return active
+    def _mark_active_kernel(self, n: ti.i32, fraction: ti.f32, interval_s: ti.f32, still_m: ti.f32,
+                            max_travel_m: ti.f32, max_grow_m: ti.f32) -> ti.i32:  # fmt: skip
+        return self._mark_active(n=n, fraction=fraction, interval_s=interval_s, still_m=still_m,
+                                 max_travel_m=max_travel_m, max_grow_m=max_grow_m)  # fmt: skip
 
     @ti.kernel
-    def _find_candidates_kernel(self, n: ti.i32, n_faces: ti.i32, cell: ti.f32, thickness: ti.f32,
-                                max_reach: ti.f32):  # fmt: skip
-        self._find_candidates(n, n_faces, cell, thickness, max_reach)
+    def _find_candidates_kernel(self, n: ti.i32, n_faces: ti.i32, cell_m: ti.f32, thickness_m: ti.f32,
+                                max_reach_m: ti.f32):  # fmt: skip
+        self._find_candidates(n=n, n_faces=n_faces, cell_m=cell_m, thickness_m=thickness_m, max_reach_m=max_reach_m)
 
     @ti.kernel
-    def _substep_kernel(self, n: ti.i32, dt: ti.f32, damping_factor: ti.f32, gravity: ti.f32, left: vec3,
-                        right: vec3, thickness: ti.f32, self_collision: ti.template(), mu_static: ti.f32,
+    def _substep_kernel(self, n: ti.i32, dt_s: ti.f32, damping_factor: ti.f32, gravity_m_s2: ti.f32, left: vec3,
+                        right: vec3, thickness_m: ti.f32, self_collision: ti.template(), mu_static: ti.f32,
                         mu_dynamic: ti.f32, mu_cloth: ti.f32):  # fmt: skip
-        self._substep(n, dt, damping_factor, gravity, left, right, thickness, self_collision, mu_static, mu_dynamic,
-                      mu_cloth)
+        self._substep(n=n, dt_s=dt_s, damping_factor=damping_factor, gravity_m_s2=gravity_m_s2, left=left,
+                      right=right, thickness_m=thickness_m, self_collision=self_collision, mu_static=mu_static,
+                      mu_dynamic=mu_dynamic, mu_cloth=mu_cloth)  # fmt: skip
 
     @ti.kernel
     def _end_step_kernel(self, n: ti.i32) -> ti.f32:
-        largest = self._end_step(n)
-        return largest
+        return self._end_step(n=n)
 
     # ---- one substep ---------------------------------------------------------------------------------------
     @ti.func
-    def _substep(self, n, dt, damping_factor, gravity, left, right, thickness, self_collision: ti.template(),
+    def _substep(self, n, dt_s, damping_factor, gravity_m_s2, left, right, thickness_m, self_collision: ti.template(),
                  mu_static, mu_dynamic, mu_cloth):
         ti.loop_config(serialize=_SERIAL)
         for i in range(n):  # predict
@@ -321,8 +375,8 @@ class ClothSolver:
             if g >= 0:
                 self.x[i] = (left if g == 0 else right) + self.grasp_offset[i]
             else:
-                self.v[i] = self.v[i] * damping_factor + ti.Vector([0.0, 0.0, -gravity]) * dt
-                self.x[i] += self.v[i] * dt
+                self.v[i] = self.v[i] * damping_factor + ti.Vector([0.0, 0.0, -gravity_m_s2]) * dt_s
+                self.x[i] += self.v[i] * dt_s
 
         for colour in ti.static(range(MAX_COLOURS)):  # distance constraints, Gauss-Seidel by colour
             ti.loop_config(serialize=_SERIAL)
@@ -351,7 +405,7 @@ class ClothSolver:
                         side = self.candidate_side[i, k]
                         gap = (self.x[i] - a).dot(normal) * side
                         bary = _barycentric(self.x[i], a, b, c)
-                        if gap < thickness and bary.min() >= -0.05:
+                        if gap < thickness_m and bary.min() >= -_BARY_MARGIN:
                             bary = ti.max(bary, 0.0)
                             bary /= bary.sum()
                             # an inequality constraint on (vertex, face point), shared by inverse mass
@@ -362,7 +416,7 @@ class ClothSolver:
                                 # no vertex moves further than the penetration: where the vertex and the face's
                                 # near corners are held, the free far corner's share would be 1 / its weight
                                 share = ti.max(self.w[i], (bary * w_face).max())
-                                depth = thickness - gap
+                                depth = thickness_m - gap
                                 push = normal * side * depth
                                 # Coulomb friction, position-based like the table's: the vertex's slide over the
                                 # face point this substep, along the face, is taken back up to mu x the depth
@@ -380,7 +434,7 @@ class ClothSolver:
                                     self.dx[f[m]] -= bary[m] * self.w[f[m]] * push
                                     self.contacts[f[m]] += bary[m]
 
-        half = 0.5 * thickness
+        half = 0.5 * thickness_m
         ti.loop_config(serialize=_SERIAL)
         for i in range(n):  # the contacts' corrections, table at z = 0 with friction, then velocities
             if ti.static(self_collision):  # overlapping contacts averaged (Jacobi) so that they do not overshoot
@@ -397,7 +451,7 @@ class ClothSolver:
                         self.x[i][0], self.x[i][1] = self.x_prev[i][0], self.x_prev[i][1]
                     elif ls > _EPS:
                         self.x[i] -= slide * ti.min(mu_dynamic * depth / ls, 1.0)
-            self.v[i] = (self.x[i] - self.x_prev[i]) / dt
+            self.v[i] = (self.x[i] - self.x_prev[i]) / dt_s
 
     # ---- collision candidates, searched as often as the motion needs ----------------------------------------
     def assume_motion(self, travel_m: float) -> None:
@@ -406,7 +460,7 @@ class ClothSolver:
         self.uncertain.fill(travel_m)
 
     @ti.func
-    def _begin_step(self, n, left_travel, right_travel, dt):
+    def _begin_step(self, n, left_travel, right_travel, dt_s):
         """Record where the step starts; a held vertex will move as its gripper does this step. The constraints'
         XPBD denominators are fixed for the step (the inverse masses change only between steps)."""
         ti.loop_config(serialize=_SERIAL)
@@ -415,8 +469,8 @@ class ClothSolver:
             g = self.grasped_by[i]
             if g >= 0:
                 self.motion[i] = left_travel if g == 0 else right_travel
-                self.uncertain[i] = 0.5 * self.motion[i].norm()
-        inv_dt2 = 1.0 / (dt * dt)
+                self.uncertain[i] = _TRAVEL_UNCERTAINTY * self.motion[i].norm()
+        inv_dt2 = 1.0 / (dt_s * dt_s)
         ti.loop_config(serialize=_SERIAL)
         for k in range(self.colour_start[MAX_COLOURS]):
             i, j = self.pair[k][0], self.pair[k][1]
@@ -433,53 +487,53 @@ class ClothSolver:
         for i in range(n):
             moved = self.x[i] - self.x_step[i]
             self.motion[i] = moved
-            self.uncertain[i] = 0.5 * moved.norm()
+            self.uncertain[i] = _TRAVEL_UNCERTAINTY * moved.norm()
             if self.grasped_by[i] < 0:
                 ti.atomic_max(largest, moved.norm())
         return largest
 
     @ti.func
-    def _mark_active(self, n, fraction, interval, still, max_travel, max_grow):
-        """Each vertex's expected travel until the next search, ``interval`` seconds (``fraction`` of the step)
-        away: a held vertex's is its gripper's, a free vertex's its velocity's (the last step's mean motion lags
-        it: with that, free vertices left the boxes searched around them 17 times as often in a half fold). Marks
-        the vertices that may have moved since they were last active; returns how many."""
+    def _mark_active(self, n, fraction, interval_s, still_m, max_travel_m, max_grow_m):
+        """Each vertex's expected travel until the next search, ``interval_s`` away (``fraction`` of the step):
+        a held vertex's is its gripper's, a free vertex's its velocity's (the last step's mean motion lags it: with
+        that, free vertices left the boxes searched around them 17 times as often in a half fold). Marks the
+        vertices that may have moved since they were last active; returns how many."""
         active = 0
         ti.loop_config(serialize=_SERIAL)
         for i in range(n):
-            travel = fraction * self.motion[i] if self.grasped_by[i] >= 0 else interval * self.v[i]
+            travel = fraction * self.motion[i] if self.grasped_by[i] >= 0 else interval_s * self.v[i]
             length = travel.norm()
-            if length > max_travel:
-                travel *= max_travel / length
+            if length > max_travel_m:
+                travel *= max_travel_m / length
             self.travel[i] = travel
-            self.grow[i] = ti.min(fraction * self.uncertain[i], max_grow)
+            self.grow[i] = ti.min(fraction * self.uncertain[i], max_grow_m)
             self.active[i] = 0
-            if travel.norm() + self.grow[i] + (self.x[i] - self.x_ref[i]).norm() > still:
+            if travel.norm() + self.grow[i] + (self.x[i] - self.x_ref[i]).norm() > still_m:
                 self.active[i] = 1
                 self.x_ref[i] = self.x[i]
                 active += 1
         return active
 
     @ti.func
-    def _find_candidates(self, n, n_faces, cell, thickness, max_reach):
+    def _find_candidates(self, n, n_faces, cell_m, thickness_m, max_reach_m):
         """Faces near each vertex (projection inside the face), its rest-pose neighbours excluded.
 
         Until the next search a vertex is expected to travel as :meth:`_mark_active` says, give or take half its
         last step's travel scaled to the interval (``grow``); a face travels with its corners. A pair is a
         candidate when the vertex is within reach of the face's plane now or at its expected place at the next
-        search, or crosses the plane in between: reach is the thickness plus both uncertainties, at least 1.5
-        thicknesses; pairs farther than ``max_reach`` now are left out. Co-moving cloth thus needs no more reach
-        than still cloth. Vertices are binned once each, by the lowest corner of their path's box, into a dense grid
-        over all their boxes; each face visits the cells of its path's box grown by its reach along its normal, and
-        below it by the widest vertex box (a still face: only the active vertices there), and tests the boxes
-        there. A still vertex keeps its candidates among still faces.
+        search, or crosses the plane in between: reach is the thickness plus both uncertainties, at least
+        ``_MIN_REACH_THICKNESSES``; pairs farther than ``max_reach_m`` now are left out. Co-moving cloth thus needs
+        no more reach than still cloth. Vertices are binned once each, by the lowest corner of their path's box, into
+        a dense grid over all their boxes; each face visits the cells of its path's box grown by its reach along its
+        normal, and below it by the widest vertex box (a still face: only the active vertices there), and tests the
+        boxes there. A still vertex keeps its candidates among still faces.
         """
-        self._bin_vertices(n, cell)
-        self._face_pass(n_faces, cell, thickness, max_reach)
-        self._merge_candidates(n, thickness)
+        self._bin_vertices(n, cell_m)
+        self._face_pass(n_faces, cell_m, thickness_m, max_reach_m)
+        self._merge_candidates(n, thickness_m)
 
     @ti.func
-    def _bin_vertices(self, n, cell):
+    def _bin_vertices(self, n, cell_m):
         """Keep the last candidates as previous ones and bin the vertices' path boxes into the grid."""
         ti.loop_config(serialize=_SERIAL)
         for i in range(n):
@@ -506,7 +560,7 @@ class ClothSolver:
                 ti.atomic_max(reach_active, box_hi - box_lo)
             else:
                 ti.atomic_max(reach_still, box_hi - box_lo)
-        size = cell * ti.Vector(_GRID_CELL_SHAPE)
+        size = cell_m * ti.Vector(_GRID_CELL_SHAPE)
         cells, tries = _grid_cells(grid_lo, grid_hi, size), 0
         while cells > _GRID_CELLS and tries < 64:  # a blown-up garment: coarser cells
             size *= ti.max(1.1, ti.pow(cells / _GRID_CELLS, 1.0 / 3.0))
@@ -537,7 +591,7 @@ class ClothSolver:
             self.hashed[e], self.hashed_lo[e], self.hashed_hi[e] = i, self.box_lo[i], self.box_hi[i]
 
     @ti.func
-    def _face_pass(self, n_faces, cell, thickness, max_reach):
+    def _face_pass(self, n_faces, cell_m, thickness_m, max_reach_m):
         """Each face tests the vertices binned near it and records the pairs that pass in their raw lists."""
         ti.loop_config(serialize=_SERIAL)
         for f in range(n_faces):
@@ -563,14 +617,15 @@ class ClothSolver:
                 for m in ti.static(range(3)):
                     end = self.x[t[m]] + self.travel[t[m]]
                     lo_x, hi_x = ti.min(lo_x, end), ti.max(hi_x, end)
-                # The points within reach of the face's plane whose projection lies inside it (bary >= -0.05: the
-                # face scaled by 1.15 about its centre, whose box is at most 10 % of the face's size larger) form a
-                # prism: its box is that box grown by the reach times the normal's components.
-                slack = 0.1 * (ti.max(a, b, c) - ti.min(a, b, c)).max()
-                grown = ti.max(thickness + face_grow, 1.5 * thickness) * ti.abs(normal) + slack
+                # The points within reach of the face's plane whose projection lies inside it (up to _BARY_MARGIN:
+                # the scaled face, whose box is at most _FACE_BOX_SLACK of the face's size larger) form a prism: its
+                # box is that box grown by the reach times the normal's components.
+                slack = _FACE_BOX_SLACK * (ti.max(a, b, c) - ti.min(a, b, c)).max()
+                least_reach = _MIN_REACH_THICKNESSES * thickness_m
+                grown = ti.max(thickness_m + face_grow, least_reach) * ti.abs(normal) + slack
                 lo_x -= grown
                 # a torn or non-finite face must not stall the search: it reaches at most this far
-                hi_x = ti.min(hi_x + grown, lo_x + _MAX_FACE_CELLS * cell)
+                hi_x = ti.min(hi_x + grown, lo_x + _MAX_FACE_CELLS * cell_m)
                 if _boxes_overlap(lo_x, hi_x, grid_lo, grid_hi):
                     hi = self._grid_cell(hi_x, size, origin, dims)
                     for part in ti.static(range(2)):  # a still face: only the active vertices
@@ -585,14 +640,14 @@ class ClothSolver:
                                             # the face's own corners are in its box: skipped before the pair test
                                             if i != t[0] and i != t[1] and i != t[2]:
                                                 p, w, g = self.x[i], self.travel[i], self.grow[i]
-                                                reach = ti.min(ti.max(thickness + g + face_grow, 1.5 * thickness),
-                                                               max_reach)  # fmt: skip
+                                                reach = ti.min(ti.max(thickness_m + g + face_grow, least_reach),
+                                                               max_reach_m)  # fmt: skip
                                                 self._test_pair(i, f, p - a, p + w - a - face_travel, reach,
-                                                                max_reach, normal, e0, e1, d00, d01, d11,
+                                                                max_reach_m, normal, e0, e1, d00, d01, d11,
                                                                 inv)  # fmt: skip
 
     @ti.func
-    def _merge_candidates(self, n, thickness):
+    def _merge_candidates(self, n, thickness_m):
         """Each vertex's candidates: the still faces it keeps, then its raw pairs beyond its rest neighbourhood."""
         ti.loop_config(serialize=_SERIAL)
         for i in range(n):
@@ -617,7 +672,7 @@ class ClothSolver:
             # only a still vertex's: a sliding one leaves the kept face for a dropped one before the next search
             # (with the moving ones' dropped too, a vest's half fold ended with 2.3 % of faces crossed, not 1.1 %)
             if self.active[i] == 0:
-                count = self._drop_same_points(i, count, _SAME_POINT * thickness)
+                count = self._drop_same_points(i, count, _SAME_POINT * thickness_m)
             self.n_candidates[i] = count
             for k in range(count):
                 self.candidate_corners[i, k] = self.face[self.candidate[i, k]]
@@ -646,13 +701,13 @@ class ClothSolver:
         return kept
 
     @ti.func
-    def _test_pair(self, i, f, d, d_next, reach, max_reach, normal, e0, e1, d00, d01, d11, inv):
-        """Record face f for vertex i if within ``reach`` of its plane now or at the next search, or crossing it
+    def _test_pair(self, i, f, d, d_next, reach_m, max_reach_m, normal, e0, e1, d00, d01, d11, inv):
+        """Record face f for vertex i if within ``reach_m`` of its plane now or at the next search, or crossing it
         in between (``d``, ``d_next``: from the face's first corner), with its projection inside the face."""
         signed, signed_next = d.dot(normal), d_next.dot(normal)
-        if (ti.min(ti.abs(signed), ti.abs(signed_next)) < reach or signed * signed_next <= 0.0) and ti.abs(
+        if (ti.min(ti.abs(signed), ti.abs(signed_next)) < reach_m or signed * signed_next <= 0.0) and ti.abs(
             signed
-        ) < max_reach:
+        ) < max_reach_m:
             if self._inside(d, e0, e1, d00, d01, d11, inv) or self._inside(d_next, e0, e1, d00, d01, d11, inv):
                 k = ti.atomic_add(self.n_raw[i], 1)
                 if k < _RAW_PER_VERTEX:
@@ -664,7 +719,7 @@ class ClothSolver:
         d20, d21 = d.dot(e0), d.dot(e1)
         v = (d11 * d20 - d01 * d21) * inv
         w = (d00 * d21 - d01 * d20) * inv
-        return ti.min(v, w, 1.0 - v - w) >= -0.05
+        return ti.min(v, w, 1.0 - v - w) >= -_BARY_MARGIN
 
     @ti.func
     def _rest_neighbours(self, i, t):

@@ -244,20 +244,32 @@ def _padded(solver, rows: np.ndarray) -> np.ndarray:
     return _pad(rows, solver.max_vertices)
 
 
+def _search(env: ClothEnv) -> tuple[int, set[tuple[int, int]]]:
+    """A collision search for a whole 0.05 s step with the episode's step parameters, as a step runs it: how many
+    vertices were active, and the (vertex, face) candidate pairs."""
+    from stages.simulation import solver as module  # imported once Taichi runs (the module needs its backend)
+
+    solver, p, n = env.solver, env._step_params, env.solver.n_vertices
+    active = solver._mark_active_kernel(
+        n=n, fraction=1.0, interval_s=0.05, still_m=p.still_m, max_travel_m=module._MAX_TRAVEL_REACH * p.max_reach_m,
+        max_grow_m=module._MAX_GROW_REACH * p.max_reach_m,
+    )  # fmt: skip
+    solver._find_candidates_kernel(n=n, n_faces=solver.n_faces, cell_m=p.cell_m, thickness_m=p.thickness_m,
+                                   max_reach_m=p.max_reach_m)  # fmt: skip
+    counts, faces = solver.n_candidates.to_numpy()[:n], solver.candidate.to_numpy()[:n]
+    return active, {(i, int(faces[i, k])) for i in range(n) for k in range(counts[i])}
+
+
 def _searched_pairs(env: ClothEnv, x: np.ndarray, v: np.ndarray | None = None) -> set[tuple[int, int]]:
     """(vertex, face) candidate pairs of a fresh collision search with the cloth at ``x``, still or moving at
     ``v`` (m/s, over a 0.05 s interval)."""
-    solver, thickness = env.solver, env.material.thickness_m
+    solver = env.solver
     solver.x.from_numpy(_padded(solver, x))
     solver.n_candidates.fill(0)
     solver.assume_motion(0.0)
     solver.v.from_numpy(_padded(solver, np.zeros_like(x) if v is None else v))
     solver.x_ref.fill(np.inf)  # every vertex active: nothing is kept from an earlier search
-    n, max_reach = solver.n_vertices, 0.03
-    solver._mark_active_kernel(n, 1.0, 0.05, 0.1 * thickness, 0.5 * max_reach, 0.25 * max_reach)
-    solver._find_candidates_kernel(n, solver.n_faces, env._topology(env.garment).max_edge_m, thickness, max_reach)
-    counts, faces = solver.n_candidates.to_numpy()[:n], solver.candidate.to_numpy()[:n]
-    return {(i, int(faces[i, k])) for i in range(n) for k in range(counts[i])}
+    return _search(env)[1]
 
 
 def _away_from(pairs: set[tuple[int, int]], far: int, faces: np.ndarray) -> set[tuple[int, int]]:
@@ -335,13 +347,10 @@ def test_a_still_vertex_keeps_one_candidate_per_face_point(env):
     face point a vertex had is still covered by a kept candidate."""
     mesh = garment("tshirt_short")
     x = env.reset(mesh, 0, ResetOptions(perfect=True, settle_steps=4)).vertices
-    solver, thickness = env.solver, env.material.thickness_m
     moving = _searched_pairs(env, x)  # every vertex active: nothing dropped
-    n, max_reach = solver.n_vertices, 0.03
-    assert solver._mark_active_kernel(n, 1.0, 0.05, 0.1 * thickness, 0.5 * max_reach, 0.25 * max_reach) == 0
-    solver._find_candidates_kernel(n, solver.n_faces, env._topology(mesh).max_edge_m, thickness, max_reach)
-    counts, faces = solver.n_candidates.to_numpy()[:n], solver.candidate.to_numpy()[:n]
-    still = {(i, int(faces[i, k])) for i in range(n) for k in range(counts[i])}
+    active, still = _search(env)
+    assert active == 0
+    n, thickness = env.solver.n_vertices, env.material.thickness_m
     assert still < moving and len(still) < 0.8 * len(moving)
     for i in range(n):
         before = [f for v, f in moving if v == i]
@@ -367,8 +376,9 @@ def test_free_vertices_are_expected_to_travel_at_their_velocity_held_ones_with_t
     velocity = np.array([0.2, -0.1, 0.05])
     solver.v.from_numpy(_padded(solver, np.tile(velocity, (n, 1))))
     gripper_travel = np.array([0.0, 0.02, 0.01])  # this step's, metres
-    solver._begin_step_kernel(n, gripper_travel, np.zeros(3), 0.0025)
-    solver._mark_active_kernel(n, 0.25, 0.0125, 1e-4, 0.015, 0.0075)
+    solver._begin_step_kernel(n=n, left_travel=gripper_travel, right_travel=np.zeros(3), dt_s=0.0025)
+    solver._mark_active_kernel(n=n, fraction=0.25, interval_s=0.0125, still_m=1e-4, max_travel_m=0.015,
+                               max_grow_m=0.0075)  # fmt: skip
     travel = solver.travel.to_numpy()[:n]
     np.testing.assert_allclose(travel[5:], np.tile(0.0125 * velocity, (n - 5, 1)), rtol=1e-5)
     np.testing.assert_allclose(travel[:5], np.tile(0.25 * gripper_travel, (5, 1)), rtol=1e-5)
@@ -402,6 +412,7 @@ def test_grasping_squeezed_layers_does_not_fling_the_cloth(env):
 def _sliding_travel_m(env: ClothEnv, mu_cloth: float) -> tuple[float, float]:
     """A square sheet lying on another on the table, thrown along x at 0.3 m/s: how far (top, bottom) travel in
     0.1 s with cloth-on-cloth friction ``mu_cloth``."""
+    from stages.simulation.solver import StepParams
     from stages.simulation.topology import build_topology
 
     m, t, side, spacing = env.material, env.material.thickness_m, 8, 0.015
@@ -417,10 +428,12 @@ def _sliding_travel_m(env: ClothEnv, mu_cloth: float) -> tuple[float, float]:
     thrown = np.zeros_like(x)
     thrown[side * side :, 0] = 0.3
     env.solver.v.from_numpy(_padded(env.solver, thrown))
-    park, dt = np.array(PARK), 0.05 / 20
+    park, dt_s = np.array(PARK), 0.05 / 20
+    params = StepParams(dt_s=dt_s, substeps=20, damping_factor=np.exp(-m.damping_per_s * dt_s), gravity_m_s2=9.81,
+                        thickness_m=t, self_collision=True, mu_static=m.friction_static, mu_dynamic=m.friction_dynamic,
+                        mu_cloth=mu_cloth, cell_m=2 * spacing, still_m=0.1 * t)  # fmt: skip
     for _ in range(2):
-        env.solver.step((park, park), (park, park), dt, 20, 6, np.exp(-m.damping_per_s * dt), 9.81, t, True,
-                        m.friction_static, m.friction_dynamic, mu_cloth, 2 * spacing, 0.1 * t)  # fmt: skip
+        env.solver.step(params, starts=(park, park), ends=(park, park), searches=6)
     travel = env.solver.positions()[:, 0] - x[:, 0]
     return float(travel[side * side :].mean()), float(travel[: side * side].mean())
 
