@@ -14,19 +14,27 @@ Serial loops also make runs on the CPU exactly reproducible for a seed.
 
 # No `from __future__ import annotations`: Taichi reads kernel annotations at runtime.
 
+import hashlib
 import os
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Callable, NamedTuple
 
 import numpy as np
 import taichi as ti
 
-from .backend import current_backend
+from . import topology
+from .backend import compiling_notice, current_backend
 from .topology import MAX_COLOURS, ClothTopology
 
 # GPUs run every loop in parallel (colours make that race-free); FOLDNET_PARALLEL_LOOPS=1 runs that code path on
 # the CPU's threads, to test it where there is no GPU
 _SERIAL = current_backend() == "cpu" and os.environ.get("FOLDNET_PARALLEL_LOOPS") != "1"
+# what the compiled kernels depend on (Taichi's offline cache holds them by their code): see compiling_notice
+_KERNELS = hashlib.sha256(
+    b"".join(Path(source).read_bytes() for source in (__file__, topology.__file__))
+    + f"{ti.__version__} {current_backend()} {_SERIAL}".encode()
+).hexdigest()[:16]
 
 CANDIDATES_PER_VERTEX = 12
 _MAX_RING = 48  # average size of a vertex's 2-ring neighbourhood we have room for (about 19 on our meshes)
@@ -193,6 +201,7 @@ class ClothSolver:
                                     self._end_step)  # fmt: skip
         self._phase_kernels = _Phases(False, self._begin_step_kernel, self._mark_active_kernel,
                                       self._find_candidates_kernel, self._substep_kernel, self._end_step_kernel)
+        self._launched = False  # a step's kernels: compiled on the first launch (see compiling_notice)
 
     # ---- loading -------------------------------------------------------------------------------------------
     def load(self, topology: ClothTopology, positions: np.ndarray, mass_per_area: float,
@@ -291,6 +300,14 @@ class ClothSolver:
             mu_dynamic=p.mu_dynamic, mu_cloth=p.mu_cloth, cell_m=max(p.cell_m, _MIN_CELL_REACH * p.max_reach_m),
             still_m=p.still_m, max_reach_m=p.max_reach_m,
         )  # fmt: skip
+        if not self._launched:
+            with compiling_notice(_KERNELS):
+                largest = self._launch(arguments)
+            self._launched = True
+            return largest
+        return self._launch(arguments)
+
+    def _launch(self, arguments: dict) -> float:
         if _SERIAL:
             return self._step_serial(**arguments)
         return self._control_step(phases=self._phase_kernels, **arguments)

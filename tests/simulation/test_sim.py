@@ -163,6 +163,31 @@ def test_one_backend_per_process():
         init_taichi("cuda")
 
 
+def test_the_first_launch_says_that_kernels_compile_unless_they_are_cached(tmp_path, capsys, monkeypatch):
+    """Once per process, and only while Taichi's cache lacks them: their marker is written at exit after a launch
+    that succeeded (Taichi writes its cache at exit too), none after one stopped while compiling."""
+    from types import SimpleNamespace
+
+    from stages.simulation import backend
+
+    at_exit = []
+    monkeypatch.setattr(backend, "atexit", SimpleNamespace(register=lambda *call: at_exit.append(call)))
+    monkeypatch.setattr(backend, "_launched", set())
+    with pytest.raises(KeyboardInterrupt), backend.compiling_notice("k", tmp_path):
+        raise KeyboardInterrupt  # stopped while compiling
+    assert capsys.readouterr().err == backend.COMPILING_NOTICE + "\n" and not at_exit
+    for _ in range(2):
+        with backend.compiling_notice("k", tmp_path):
+            pass
+    assert capsys.readouterr().err == backend.COMPILING_NOTICE + "\n", "said once per process"
+    for function, *arguments in at_exit:
+        function(*arguments)
+    monkeypatch.setattr(backend, "_launched", set())  # the next process: the kernels are cached
+    with backend.compiling_notice("k", tmp_path):
+        pass
+    assert capsys.readouterr().err == ""
+
+
 def _spawned_worker(queue):
     env = ClothEnv(SimConfig(substeps=5))
     obs = env.reset(garment("vest", 0, COARSE), 3, ResetOptions(settle_steps=2, drags=(0, 0)))
