@@ -20,7 +20,7 @@ import numpy as np
 from pydantic_core import to_jsonable_python
 from tqdm import tqdm
 
-from stages.datasets import EpisodeFormat, EpisodeInfo, LeRobotWriter, PreparedEpisode
+from stages.datasets import DatasetError, EpisodeFormat, EpisodeInfo, LeRobotWriter, PreparedEpisode
 from stages.garments.io import load_garment
 from stages.rendering import GripperPose, Renderer, Scene, rasterize_in_calling_thread
 from stages.robot import JOINT_NAMES, BimanualIK
@@ -32,21 +32,23 @@ from storage import ArtifactStore, artifact_id, canonical_json, content_hash
 from .episode import DEMO_SIM, EpisodeConfig, Mode, fold_score, reference_fold, run_episode
 from .expert import NoiseConfig
 from .metric import FoldMetricConfig
+from .observation import ENVIRONMENT_STATE_KEY, environment_state_feature
 
-# part of every episode id: bumped when the same settings simulate differently (2: collision searches that estimate
-# travel from the velocity; 3: a resting garment sleeps; both 2026-12-18), so that older episodes are not taken for
-# new ones
-DEMOS_CODE_VERSION = "demos-3"
+# part of every episode id: bumped when the same settings simulate differently or episodes gain a column (2: collision
+# searches that estimate travel from the velocity; 3: a resting garment sleeps; both 2026-12-18; 4: the garment's
+# keypoints as observation.environment_state, 2026-12-20), so that older episodes are not taken for new ones
+DEMOS_CODE_VERSION = "demos-4"
 VIDEO_KEY = "observation.images.head"
 ROBOT_TYPE = "foldnet_bimanual_ur10e"
 FPS = round(1.0 / DEMO_SIM.control_dt_s)
 
 
-def dataset_features(width_px: int, height_px: int) -> dict:
-    """The dataset's columns: LeRobot's (state, action, head video) and ours (weight, stage, mode, garment,
-    joint angles)."""
+def dataset_features(width_px: int, height_px: int, category: str) -> dict:
+    """The dataset's columns: LeRobot's (state, the garment's keypoints as environment state, action, head video)
+    and ours (weight, stage, mode, garment, joint angles). One dataset holds one ``category``: its keypoints."""
     return {
         "observation.state": {"dtype": "float32", "shape": [STATE_DIM], "names": list(AXIS_NAMES)},
+        ENVIRONMENT_STATE_KEY: environment_state_feature(category),
         "action": {"dtype": "float32", "shape": [ACTION_DIM], "names": list(AXIS_NAMES)},
         VIDEO_KEY: {"dtype": "video", "shape": [height_px, width_px, 3], "names": ["height", "width", "channels"]},
         "weight": {"dtype": "float32", "shape": [1], "names": None},
@@ -146,7 +148,8 @@ def demo_worker(task: EpisodeTask) -> EpisodeOutcome:
         video = np.stack([renderer.render(v, g, depth=False, mask=False).rgb for v, g in frames])
         joints, ik_failures = _joint_angles(ctx.ik, episode.states)
         columns = {
-            "observation.state": episode.states, "action": episode.actions, "weight": episode.weights,
+            "observation.state": episode.states, ENVIRONMENT_STATE_KEY: episode.environment_states,
+            "action": episode.actions, "weight": episode.weights,
             "stage": episode.stages, "mode": episode.mode, "garment_id": task.garment_id, "joint_angles": joints,
         }  # fmt: skip
         prepared = task.format.prepare(columns, {VIDEO_KEY: video}, task_text(garment.category, episode.strategy))
@@ -254,6 +257,24 @@ def _failed_row(aid: str, outcome: EpisodeOutcome, partition: str | None, run_id
     }  # fmt: skip
 
 
+def garments_category(garments: list[tuple[str, str]]) -> str:
+    """The one category of ``garments`` (id, folder): a dataset's environment state holds that category's
+    keypoints, so a dataset holds one category."""
+    categories = sorted({load_garment(folder).category for _, folder in garments})
+    if len(categories) != 1:
+        raise ValueError(f"a demonstration dataset holds garments of one category, got {categories or 'no garments'}")
+    return categories[0]
+
+
+def _open_dataset(root: Path, features: dict) -> LeRobotWriter:
+    """The dataset at ``root``, new or resumed; one written by an older FoldNet (other features) is refused."""
+    try:
+        return LeRobotWriter(root, FPS, features, ROBOT_TYPE)
+    except DatasetError as error:
+        raise DatasetError(f"{error} (this FoldNet writes {DEMOS_CODE_VERSION} demonstrations; those of demos-3 and "
+                           f"before have no {ENVIRONMENT_STATE_KEY})") from error  # fmt: skip
+
+
 def episode_seed(base_seed: int, index: int) -> int:
     return int(np.random.SeedSequence([base_seed, index, 0xF01D]).generate_state(1)[0])
 
@@ -283,7 +304,7 @@ def generate_demonstrations(
     With a ``store``, each kept episode gets a ``demonstrations`` manifest row (parents: its garment) and each
     failed attempt a ``failures`` row; attempts already recorded there for this dataset are not run again."""
     cfg = request.config
-    writer = LeRobotWriter(root, FPS, dataset_features(cfg.width_px, cfg.height_px), ROBOT_TYPE)
+    writer = _open_dataset(root, dataset_features(cfg.width_px, cfg.height_px, garments_category(request.garments)))
     params = recipe(cfg) | {"dataset_root": str(Path(root).resolve())}
     done = set()
     if store is not None:

@@ -22,6 +22,7 @@ from stages.simulation.env import ClothEnv, Observation, ResetOptions
 from .expert import FoldingExpert, NoiseConfig, miss_offsets, waypoint_action
 from .metric import FoldMetricConfig, aligned_distance
 from .monitor import GraspMonitor, MonitorConfig
+from .observation import environment_state, environment_state_names
 from .plans import PARK_M, MotionConfig, assign_grippers
 from .simulator import DEMO_SIM as DEMO_SIM  # re-exported: the settings episodes are run with
 
@@ -59,7 +60,8 @@ class EpisodeConfig:
 
 @dataclass(frozen=True)
 class Episode:
-    """What happened, step by step; ``states[t]`` is observed before ``actions[t]`` is executed."""
+    """What happened, step by step; ``states[t]`` and ``environment_states[t]`` are observed before ``actions[t]``
+    is executed."""
 
     garment: str  # template name
     strategy: str
@@ -67,6 +69,7 @@ class Episode:
     seed: int
     flipped: bool
     states: np.ndarray  # (T, STATE_DIM) float32: gripper tips xyz and closed flags (see action.state_of)
+    environment_states: np.ndarray  # (T, 3K) float32: the garment's keypoints (see observation.environment_state)
     actions: np.ndarray  # (T, ACTION_DIM) float32: what was executed
     stages: np.ndarray  # (T,) int64, 1..5
     weights: np.ndarray  # (T,) float32: 0 for stage 2, else 1
@@ -99,7 +102,7 @@ def run_episode(
     expert = FoldingExpert(garment, obs.flipped, config.strategy, config.motion)
     monitor = GraspMonitor(config.monitor)
     noised = config.mode == "noised"
-    states, actions, stages = [], [], []
+    states, environment_states, actions, stages = [], [], [], []
     mode_stage = CORRECT  # what the actor's steps are labelled: CORRECT, or RESUMED after a recovery
     recovering, failures = False, 0
     move_start = close_step = 0
@@ -108,6 +111,7 @@ def run_episode(
         if on_step is not None:
             on_step(obs)
         states.append(state_of(obs.grippers))
+        environment_states.append(environment_state(obs.keypoints, garment.category))
         actions.append(action.astype(np.float32))
         stages.append(stage)
         return env.step(action)
@@ -158,9 +162,11 @@ def run_episode(
     for _ in range(pad):
         obs = execute(park, RECOVERY if recovering else mode_stage)
     stages_arr = np.asarray(stages, dtype=np.int64)
+    environment_dim = len(environment_state_names(garment.category))
     return Episode(
         garment=garment.template, strategy=expert.strategy, mode=config.mode, seed=seed, flipped=obs.flipped,
         states=np.asarray(states, np.float32).reshape(-1, STATE_DIM),
+        environment_states=np.asarray(environment_states, np.float32).reshape(-1, environment_dim),
         actions=np.asarray(actions, np.float32).reshape(-1, ACTION_DIM), stages=stages_arr,
         weights=(stages_arr != BAD).astype(np.float32), final_vertices=final, failures=failures,
         completed=completed, padded=pad, diverged=blown_up,

@@ -10,9 +10,11 @@ from stages.folding.episode import (
     BAD, CORRECT, DEMO_SIM, RECOVERY, RESUMED, UNNOTICED, EpisodeConfig, fold_score, reference_fold, run_episode,
 )  # fmt: skip
 from stages.folding.expert import NoiseConfig
+from stages.folding.observation import environment_state_names, keypoint_channels
 from stages.garments import DEFAULT_TEMPLATES_DIR
 from stages.garments.mesh import MeshConfig, synthesize_mesh
 from stages.garments.template import load_template
+from stages.simulation.action import GRIP, STATE_DIM
 from stages.simulation.env import ClothEnv, ResetOptions
 
 COARSE = MeshConfig(edge_length_m=0.045)
@@ -36,7 +38,8 @@ def test_the_perfect_start_is_a_success_by_construction(env, vest):
     distance, success = fold_score(episode, reference)
     assert episode.completed and success and distance < 1e-6
     assert set(episode.stages.tolist()) == {CORRECT} and (episode.weights == 1).all()
-    assert episode.states.shape == episode.actions.shape == (episode.length, 8)
+    assert episode.states.shape == episode.actions.shape == (episode.length, STATE_DIM)
+    assert episode.environment_states.shape == (episode.length, 3 * len(keypoint_channels("vest")))
     np.testing.assert_array_equal(episode.actions[-episode.padded :], episode.actions[-1:].repeat(episode.padded, 0))
     # the fold really changed the garment: the flat start is far from mesh_gt
     assert fold_score(run_episode(env, vest, 0, EpisodeConfig(reset=FLAT, strategy="vest", max_steps=1)), reference)[0] > 0.05
@@ -80,9 +83,27 @@ def test_injected_misses_are_detected_recovered_and_labelled(env, vest):
         if s == BAD:
             assert runs[i + 1 : i + 3] == [UNNOTICED, RECOVERY]
     last_bad = max(i for i, s in enumerate(stages) if s == BAD)
-    closed_by_bad_close = episode.states[last_bad + 1, [3, 7]].max() == 1  # the bad run ends with a close
+    closed_by_bad_close = episode.states[last_bad + 1, list(GRIP.values())].max() == 1  # the bad run ends closing
     assert closed_by_bad_close
     assert stages[-1] in (RESUMED, RECOVERY)
+
+
+def test_the_environment_state_is_the_observed_keypoints_in_channel_order(env, vest):
+    """Each step records the keypoints its action was chosen from, the detector channels' xyz in order; on a flipped
+    start under the simulator's names (``neck_left`` is the template's right neck corner, lying on the left now)."""
+    seen = []
+    flipped = FLAT.model_copy(update={"flip_probability": 1.0})
+    config = EpisodeConfig(reset=flipped, max_steps=2, settle_steps=0, pad_steps=1)
+    episode = run_episode(env, vest, 0, config, on_step=seen.append)
+    channels = keypoint_channels("vest")
+    expected = [np.concatenate([obs.keypoints[name] for name in channels]) for obs in seen]
+    assert episode.flipped and len(seen) == episode.length == 3
+    np.testing.assert_array_equal(episode.environment_states, np.float32(expected))
+    assert environment_state_names("vest")[:4] == ["neck_left.x", "neck_left.y", "neck_left.z", "neck_right.x"]
+    first = dict(zip(channels, episode.environment_states[0].reshape(-1, 3)))
+    template_right = seen[0].vertices[list(vest.keypoint_vertices["neck_right"])].mean(axis=0)
+    np.testing.assert_allclose(first["neck_left"], template_right, atol=1e-6)
+    assert first["neck_left"][0] < first["neck_right"][0] and first["waist_left"][0] < first["waist_right"][0]
 
 
 def test_plans_must_fit_the_simulators_step(vest):
