@@ -185,6 +185,49 @@ def cmd_demos(args: argparse.Namespace) -> int:
     return 1 if problems else 0
 
 
+def cmd_train(args: argparse.Namespace) -> int:
+    from stages.learning.config import PRESETS
+    from stages.learning.train import train_policy
+
+    preset = PRESETS[args.preset]
+    train = preset.train.model_copy(update={k: v for k, v in (("steps", args.steps), ("seed", args.seed),
+                                                               ("device", args.device)) if v is not None})  # fmt: skip
+    try:
+        result = train_policy([Path(d) for d in args.data], preset.policy, train, Path(args.out), resume=args.resume,
+                              extra={"preset": args.preset})  # fmt: skip
+    except (FileExistsError, FileNotFoundError, ValueError) as exc:
+        raise SystemExit(f"foldnet train: {exc}") from None
+    print(f"policy in {result.out}: {result.steps} steps on {result.episodes} episodes ({result.frames} frames), "
+          f"final loss {result.final_loss:.4f}, {result.seconds / 60:.1f} min; training {result.samples_per_second:.0f} "
+          f"samples/s, loader alone {result.loader_samples_per_second:.0f}; loss curve: "
+          f"{result.out / 'loss_curve.png'}")  # fmt: skip
+    return 0
+
+
+def cmd_evaluate(args: argparse.Namespace) -> int:
+    from stages.folding.demos import garment_folders
+    from stages.garments.generate import MeshSetRequest
+    from stages.garments.mesh import MeshConfig
+    from stages.learning.evaluate import EvaluationRequest, RolloutConfig, evaluate_policy
+    from stages.texturing.generate import textured_garments
+    from storage import ArtifactStore, resolve_data_root
+
+    store = ArtifactStore(resolve_data_root(args.data))
+    meshes = MeshSetRequest(_template_path(args.template), count=args.garments or args.count, seed=args.seed,
+                            config=MeshConfig(edge_length_m=args.edge_length))  # fmt: skip
+    garments = garment_folders(store, textured_garments(store, meshes, progress=True).garments.rows)
+    request = EvaluationRequest(Path(args.policy), garments, args.count, args.seed, args.workers, args.videos,
+                                RolloutConfig(max_steps=args.max_steps))  # fmt: skip
+    try:
+        summary = evaluate_policy(request, Path(args.out), progress=True)
+    except ValueError as exc:
+        raise SystemExit(f"foldnet evaluate: {exc}") from None
+    lo, hi = summary.interval_95
+    print(f"{summary.successes}/{summary.rollouts} folded ({summary.success_rate:.0%}, 95% CI {lo:.0%}-{hi:.0%}) "
+          f"in {summary.seconds / 60:.1f} min ({summary.rollouts_per_hour:.0f} rollouts/h); {args.out}/summary.png")
+    return 0
+
+
 def cmd_sim(args: argparse.Namespace) -> int:
     from stages.garments.generate import garment_seed
     from stages.garments.io import load_garment
@@ -237,6 +280,8 @@ def build_parser() -> argparse.ArgumentParser:
     # defaults shown in the help come from the configs that apply them (importing them takes a second or two)
     from foldnet.bench import BENCHMARKS, MESHES_PER_TEMPLATE
     from stages.garments.mesh import MeshConfig
+    from stages.learning.config import PRESETS
+    from stages.learning.evaluate import RolloutConfig
     from stages.simulation.env import SimConfig
     from stages.texturing import providers
     from stages.texturing.combine import TexturingConfig
@@ -297,6 +342,33 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--edge-length", type=float, default=MeshConfig.edge_length_m,
                    help="mesh edge length of new garments, metres (default %(default)s)")  # fmt: skip
     p.set_defaults(func=cmd_demos)
+
+    p = sub.add_parser("train", help="train a diffusion policy on demonstration datasets, no Dagster")
+    p.add_argument("--data", nargs="+", required=True, metavar="DATASET", help="LeRobot dataset folders")
+    p.add_argument("--preset", choices=list(PRESETS), default="cpu",
+                   help="tiny: seconds, for tests; cpu: keypoints, about an hour on 2 cores; paper: image, a GPU")
+    p.add_argument("--out", required=True, help="the policy folder (weights, config, loss curve)")
+    p.add_argument("--resume", action="store_true", help="continue the run saved in --out")
+    p.add_argument("--steps", type=int, help="optimizer steps (default: the preset's)")
+    p.add_argument("--seed", type=int)
+    p.add_argument("--device", choices=["auto", "cpu", "cuda"])
+    p.set_defaults(func=cmd_train)
+
+    p = sub.add_parser("evaluate", help="roll a policy out in the simulator on held-out garments, no Dagster")
+    _data_flag(p)
+    p.add_argument("--policy", required=True, help="a policy folder (from foldnet train)")
+    p.add_argument("--template", required=True, help="template name (e.g. vest) or a .yaml path")
+    p.add_argument("--count", type=int, default=50, help="rollouts (default %(default)s)")
+    p.add_argument("--garments", type=int, help="held-out garments to spread rollouts over (default: --count)")
+    p.add_argument("--seed", type=int, default=1, help="garments and starts as `foldnet demos --seed` picks them; "
+                   "garments of the policy's training data are refused")  # fmt: skip
+    p.add_argument("--out", required=True)
+    p.add_argument("--workers", type=int, default=1, help="spawned worker processes (one per core)")
+    p.add_argument("--videos", type=int, default=4, help="rollouts recorded as MP4 + strip PNG")
+    p.add_argument("--max-steps", type=int, default=RolloutConfig().max_steps, help="cut-off (default %(default)s)")
+    p.add_argument("--edge-length", type=float, default=MeshConfig.edge_length_m,
+                   help="mesh edge length of the garments, metres (default %(default)s)")  # fmt: skip
+    p.set_defaults(func=cmd_evaluate)
 
     p = sub.add_parser("sim", help="drop, drag or half-fold a garment in the cloth simulator; write the frames")
     source = p.add_mutually_exclusive_group(required=True)

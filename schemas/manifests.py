@@ -114,6 +114,31 @@ DEMONSTRATIONS_SCHEMA: pa.Schema = _manifest_schema(
     pa.field("ik_unreached_steps", pa.int32()),
 )
 
+POLICIES_SCHEMA: pa.Schema = _manifest_schema(
+    pa.field("template_name", pa.string()),
+    pa.field("category", pa.string()),
+    pa.field("observation", pa.string()),  # keypoints | image
+    pa.field("preset", pa.string()),
+    pa.field("steps", pa.int64()),
+    pa.field("final_loss", pa.float64()),  # mean masked denoising loss of the last 100 steps
+    pa.field("episodes", pa.int64()),
+    pa.field("frames", pa.int64()),
+    pa.field("dataset_roots", pa.list_(pa.string())),
+    pa.field("train_seconds", pa.float64()),
+)
+
+POLICY_EVALUATIONS_SCHEMA: pa.Schema = _manifest_schema(
+    pa.field("template_name", pa.string()),
+    pa.field("policy_id", pa.string()),
+    pa.field("rollouts", pa.int64()),
+    pa.field("successes", pa.int64()),
+    pa.field("success_rate", pa.float64()),
+    pa.field("success_low_95", pa.float64()),  # Wilson score interval
+    pa.field("success_high_95", pa.float64()),
+    pa.field("failed_grasps", pa.int64()),
+    pa.field("rollouts_per_hour", pa.float64()),
+)
+
 #: Items a stage could not make (e.g. a provider that kept failing). Not artifacts: ``path`` is empty and the
 #: failed item's would-be id is ``item_id``, so a re-run retries it.
 FAILURES_SCHEMA: pa.Schema = _manifest_schema(
@@ -131,5 +156,7 @@ MANIFEST_SCHEMAS: Mapping[str, pa.Schema] = types.MappingProxyType(
         "garments": GARMENTS_SCHEMA,
         "demonstrations": DEMONSTRATIONS_SCHEMA,
         "failures": FAILURES_SCHEMA,
+        "policies": POLICIES_SCHEMA,
+        "policy_evaluations": POLICY_EVALUATIONS_SCHEMA,
     }
 )

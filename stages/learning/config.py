@@ -34,7 +34,7 @@ class PolicyConfig(BaseModel):
     beta_schedule: str = "squaredcos_cap_v2"
 
     @model_validator(mode="after")
-    def _check(self) -> "PolicyConfig":
+    def _check(self) -> PolicyConfig:
         if self.n_action_steps > self.horizon - self.n_obs_steps + 1:
             raise ValueError(f"n_action_steps {self.n_action_steps}: at most horizon - n_obs_steps + 1 = "
                              f"{self.horizon - self.n_obs_steps + 1} actions follow the latest observation")  # fmt: skip
@@ -76,11 +76,12 @@ PRESETS: dict[str, Preset] = {
                             n_groups=4, train_timesteps=20, inference_steps=4),
         train=TrainConfig(steps=20, batch_size=8, warmup_steps=2, checkpoint_every=10),
     ),  # fmt: skip
-    # keypoints mode sized for about an hour on 2 CPU cores (see docs/policy-learning.md for what it reaches)
+    # keypoints mode sized for well under an hour on 2 CPU cores: torch's CPU convolutions on such short sequences
+    # are far from peak, so the U-Net is narrow (1.6M parameters; docs/policy-learning.md has what it reaches)
     "cpu": Preset(
-        policy=PolicyConfig(down_dims=(64, 128, 256), step_embed_dim=64, observation_feature_dim=128,
+        policy=PolicyConfig(down_dims=(32, 64, 128), step_embed_dim=64, observation_feature_dim=128,
                             state_feature_dim=64),
-        train=TrainConfig(steps=12_000, batch_size=64, learning_rate=3e-4, warmup_steps=300, checkpoint_every=2_000),
+        train=TrainConfig(steps=6_000, batch_size=64, learning_rate=5e-4, warmup_steps=300, checkpoint_every=1_000),
     ),  # fmt: skip
     # the paper's image policy, for a GPU
     "paper": Preset(

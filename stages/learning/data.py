@@ -21,12 +21,12 @@ import torch
 
 from stages.datasets import decode_video
 from stages.datasets.lerobot import data_file, video_file
+from stages.folding.observation import ENVIRONMENT_STATE_KEY as ENVIRONMENT_KEY
 
 from .config import ObservationMode, PolicyConfig
 from .policy import chunk_mask
 
 STATE_KEY = "observation.state"
-ENVIRONMENT_KEY = "observation.environment_state"
 IMAGE_KEY = "observation.images.head"
 
 
@@ -181,7 +181,7 @@ class WindowSampler:
         self.data, self.config = data, config
         t = np.arange(len(data))
         first = t - config.n_obs_steps + 1
-        clamp = lambda idx: np.clip(idx, data.episode_start[:, None], data.episode_end[:, None] - 1)  # noqa: E731
+        clamp = lambda idx: np.clip(idx, data.episode_start[:, None], data.episode_end[:, None] - 1)
         self.obs_index = clamp(first[:, None] + np.arange(config.n_obs_steps))
         self.action_index = clamp(first[:, None] + np.arange(config.horizon))
         self.mask = chunk_mask(data.weight[self.action_index])

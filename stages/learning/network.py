@@ -112,7 +112,7 @@ def resnet18_groupnorm(feature_dim: int = 512, weights: str | None = None) -> nn
         if not path.is_file():
             raise FileNotFoundError(f"encoder_weights: {path} is not a file")
         state = torch.load(path, map_location="cpu", weights_only=True)
-        missing, unexpected = net.load_state_dict(state, strict=False)
+        missing, _ = net.load_state_dict(state, strict=False)
         if len(missing) > len(state):
             raise ValueError(f"encoder_weights: {path} matches few ResNet-18 parameters (missing {len(missing)})")
     net.fc = nn.Identity() if feature_dim == 512 else nn.Linear(512, feature_dim)

@@ -23,7 +23,7 @@ class RangeStats:
     high: np.ndarray  # (D,) float32
 
     @classmethod
-    def of(cls, values: np.ndarray, binary_dims: tuple[int, ...] = ()) -> "RangeStats":
+    def of(cls, values: np.ndarray, binary_dims: tuple[int, ...] = ()) -> RangeStats:
         values = np.asarray(values, np.float32).reshape(-1, values.shape[-1])
         low, high = values.min(axis=0), values.max(axis=0)
         low[list(binary_dims)], high[list(binary_dims)] = 0.0, 1.0

@@ -6,12 +6,12 @@ import numpy as np
 import pytest
 import torch
 
-from stages.datasets import LeRobotWriter
 from stages.learning.checkpoint import load_policy, read_config, training_garments
 from stages.learning.config import PRESETS, PolicyConfig
-from stages.learning.data import ENVIRONMENT_KEY, WindowSampler, load_demonstrations
+from stages.learning.data import WindowSampler, load_demonstrations
 from stages.learning.normalize import Normalizer, RangeStats
 from stages.learning.policy import chunk_mask, masked_chunk_loss
+from stages.learning.synthetic import write_synthetic_dataset
 from stages.learning.train import train_policy
 from stages.simulation.action import ACTION_DIM, GRIP
 
@@ -49,39 +49,8 @@ def test_normaliser_maps_ranges_to_plus_minus_one_and_keeps_grippers_binary():
     assert torch.allclose(norm.inverse(y), x, atol=1e-6)
 
 
-def _features(environment: bool) -> dict:
-    axes = [f"a{i}" for i in range(ACTION_DIM)]
-    features = {
-        "observation.state": {"dtype": "float32", "shape": [ACTION_DIM], "names": axes},
-        "action": {"dtype": "float32", "shape": [ACTION_DIM], "names": axes},
-        "weight": {"dtype": "float32", "shape": [1], "names": None},
-        "garment_id": {"dtype": "string", "shape": [1], "names": None},
-    }
-    if environment:
-        features[ENVIRONMENT_KEY] = {"dtype": "float32", "shape": [3 * K],
-                                     "names": [f"k{i}.{c}" for i in range(K) for c in "xyz"]}  # fmt: skip
-    return features
-
-
-def synthetic_dataset(root, episodes=3, length=12, environment=True, zero_weight_at=None, garment="g"):
-    """Episodes whose action is a known function of the keypoints (so a policy can learn it)."""
-    rng = np.random.default_rng(0)
-    with LeRobotWriter(root, 5, _features(environment), "test") as writer:
-        for e in range(episodes):
-            kp = rng.uniform(-0.3, 0.3, (length, 3 * K)).astype(np.float32)
-            action = np.zeros((length, ACTION_DIM), np.float32)
-            action[:, :3] = kp[:, :3]
-            action[:, 4:7] = kp[:, 3:6]
-            action[length // 2 :, GRIP["left"]] = 1.0
-            weight = np.ones(length, np.float32)
-            if zero_weight_at is not None:
-                weight[zero_weight_at] = 0.0
-            frames = {"observation.state": np.roll(action, 1, axis=0), "action": action, "weight": weight,
-                      "garment_id": f"{garment}{e}"}  # fmt: skip
-            if environment:
-                frames[ENVIRONMENT_KEY] = kp
-            writer.add_episode(frames, {}, "fold")
-    return root
+def synthetic_dataset(root, episodes=3, length=12, environment=True, zero_weight_at=None):
+    return write_synthetic_dataset(root, episodes, length, K if environment else 0, zero_weight_at=zero_weight_at)
 
 
 def test_windows_clamp_to_their_episode_and_carry_the_mask(tmp_path):

@@ -1,0 +1,67 @@
+"""The learning half end to end, through the pipeline's assets: demonstrations -> a tiny policy -> its closed-loop
+evaluation on held-out garments, with manifests whose lineage reaches back to the template."""
+
+import json
+from pathlib import Path
+
+import dagster as dg
+import pyarrow.parquet as pq
+import pytest
+
+from pipeline.definitions import build_definitions
+from pipeline.defs.demonstrations import demonstrations
+from pipeline.defs.garments import garment_meshes, garment_templates
+from pipeline.defs.learning import policies, policy_evaluations
+from pipeline.defs.templates_sync import sync_templates
+from pipeline.defs.texturing import garments, texture_candidates
+from stages.learning.checkpoint import load_policy, training_garments
+from storage import ArtifactStore, lineage
+
+ASSETS = [garment_templates, garment_meshes, texture_candidates, garments, demonstrations, policies, policy_evaluations]
+COARSE_M = 0.045  # ~400 vertices for a vest: the same code paths, seconds per episode
+
+
+def _materialize(instance, resources, selection, partition, ops):
+    result = dg.materialize(ASSETS, selection=selection, partition_key=partition, instance=instance,
+                            resources=resources, run_config={"ops": ops})  # fmt: skip
+    assert result.success
+    return result
+
+
+@pytest.mark.filterwarnings("ignore::UserWarning")
+def test_demonstrations_train_a_policy_that_is_evaluated_on_held_out_garments(tmp_path):
+    root = str(tmp_path / "data")
+    defs = build_definitions(root)
+    resources = defs.resources
+    with dg.instance_for_test() as instance:
+        sync_templates(instance, {"vest": resources["templates"].files()["vest"]})
+        _materialize(instance, resources, [garment_meshes, texture_candidates, garments], "vest",
+                     {"garment_meshes": {"config": {"count": 2, "edge_length_m": COARSE_M, "previews": False}}})
+        demo_key = dg.MultiPartitionKey({"template": "vest", "mode": "perfect"})
+        _materialize(instance, resources, [demonstrations], demo_key,
+                     {"demonstrations": {"config": {"episodes": 3, "width_px": 64, "height_px": 48}}})
+        _materialize(instance, resources, [policies, policy_evaluations], "vest", {
+            "policies": {"config": {"preset": "tiny", "steps": 6}},
+            "policy_evaluations": {"config": {"rollouts": 2, "garments": 1, "workers": 1, "videos": 1,
+                                              "max_steps": 12, "edge_length_m": COARSE_M}},
+        })  # fmt: skip
+    store = ArtifactStore(root)
+    policy = store.manifest("policies").read().to_pylist()
+    evaluation = store.manifest("policy_evaluations").read().to_pylist()
+    assert len(policy) == 1 and len(evaluation) == 1
+    policy, evaluation = policy[0], evaluation[0]
+    assert policy["steps"] == 6 and policy["observation"] == "keypoints" and policy["episodes"] >= 1
+    assert load_policy(policy["path"]).config.horizon == 16
+    # evaluated on garments the policy never saw
+    held_out = set(evaluation["parent_ids"][1:])
+    assert evaluation["parent_ids"][0] == policy["id"] and held_out and not held_out & training_garments(policy["path"])
+    rows = pq.read_table(Path(evaluation["path"]) / "rollouts.parquet").to_pylist()
+    assert len(rows) == evaluation["rollouts"] == 2
+    assert all(r["ended"] in ("stalled", "max_steps", "diverged") and r["steps"] <= 12 for r in rows)
+    assert 0 <= evaluation["success_low_95"] <= evaluation["success_rate"] <= evaluation["success_high_95"] <= 1
+    assert (Path(evaluation["path"]) / rows[0]["video_path"]).is_file() and rows[1]["video_path"] is None
+    summary = json.loads((Path(evaluation["path"]) / "summary.json").read_text())
+    assert summary["rollouts"] == 2 and (Path(evaluation["path"]) / "summary.png").is_file()
+    # lineage: evaluation -> policy -> episodes -> garments -> ... -> template
+    kinds = {n["kind"] for n in lineage(store, evaluation["id"]).ancestors}
+    assert {"policy", "episode", "garment", "mesh", "template"} <= kinds, kinds
