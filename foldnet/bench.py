@@ -449,7 +449,138 @@ def bench_writer(steps: int = 120, sizes: Iterable[tuple[int, int]] = ((224, 224
     return result
 
 
+def _policy_stats(environment_dim: int):
+    from stages.learning.normalize import RangeStats
+    from stages.learning.policy import PolicyStats
+    from stages.simulation.action import ACTION_DIM
+
+    unit = RangeStats(np.full(ACTION_DIM, -0.5, np.float32), np.full(ACTION_DIM, 0.5, np.float32))
+    env = RangeStats(np.full(environment_dim, -0.5, np.float32), np.full(environment_dim, 0.5, np.float32))
+    return PolicyStats(unit, unit, env if environment_dim else None)
+
+
+def _ms_per_chunk(policy, obs: dict, repeats: int) -> float:
+    import torch
+
+    with torch.inference_mode():
+        policy.sample_chunk(obs)  # warm-up
+        times = []
+        for _ in range(repeats):
+            start = time.perf_counter()
+            policy.sample_chunk(obs)
+            times.append(time.perf_counter() - start)
+    return 1000 * float(np.median(times))
+
+
+@_probed
+def bench_policy(rollouts: int = 4, workers: int = 2) -> dict:
+    """Policy inference and closed-loop evaluation speed. ``ms_per_chunk_*``: one action chunk (DDIM with the
+    preset's steps, batch 1, one thread as in the rollout workers, and all threads): the ``cpu`` keypoints policy
+    (a t-shirt's 42 keypoint numbers) and the ``paper`` image policy (2 frames at 224x224). ``rollouts_per_hour``:
+    ``rollouts`` vest rollouts of an untrained ``cpu`` policy on ``workers`` processes; an untrained policy never
+    stalls, so each runs to the 300-step cut-off: the worst case, start-up included."""
+    import torch
+
+    from stages.folding.demos import garment_folders
+    from stages.garments.generate import MeshSetRequest
+    from stages.learning.checkpoint import save_checkpoint
+    from stages.learning.config import PRESETS
+    from stages.learning.evaluate import EvaluationRequest, evaluate_policy
+    from stages.learning.policy import DiffusionPolicy
+    from stages.simulation.action import ACTION_DIM
+    from stages.texturing.generate import textured_garments
+    from storage import ArtifactStore
+
+    keypoints = DiffusionPolicy(PRESETS["cpu"].policy, _policy_stats(42)).eval()
+    image = DiffusionPolicy(PRESETS["paper"].policy, _policy_stats(0)).eval()
+    kp_obs = {"state": torch.zeros(1, 2, ACTION_DIM), "environment_state": torch.zeros(1, 2, 42)}
+    img_obs = {"state": torch.zeros(1, 2, ACTION_DIM), "image": torch.zeros(1, 2, 3, 224, 224, dtype=torch.uint8)}
+    threads = torch.get_num_threads()
+    out = {"benchmark": "policy", "ddim_steps": PRESETS["cpu"].policy.inference_steps, "threads": threads}
+    out["ms_per_chunk_keypoints_all_threads"] = _ms_per_chunk(keypoints, kp_obs, 20)
+    out["ms_per_chunk_image_all_threads"] = _ms_per_chunk(image, img_obs, 3)
+    torch.set_num_threads(1)
+    try:
+        out["ms_per_chunk_keypoints"] = _ms_per_chunk(keypoints, kp_obs, 20)
+        out["ms_per_chunk_image"] = _ms_per_chunk(image, img_obs, 3)
+    finally:
+        torch.set_num_threads(threads)
+    if torch.cuda.is_available():
+        out["ms_per_chunk_keypoints_cuda"] = _ms_per_chunk(keypoints.cuda(), {k: v.cuda() for k, v in kp_obs.items()}, 20)
+        out["ms_per_chunk_image_cuda"] = _ms_per_chunk(image.cuda(), {k: v.cuda() for k, v in img_obs.items()}, 10)
+    with tempfile.TemporaryDirectory() as tmp:
+        store = ArtifactStore(Path(tmp) / "store")
+        made = textured_garments(store, MeshSetRequest(DEFAULT_TEMPLATES_DIR / "vest.yaml", count=2, seed=1))
+        vest = DiffusionPolicy(PRESETS["cpu"].policy, _policy_stats(30))
+        train = PRESETS["cpu"].train
+        save_checkpoint(Path(tmp) / "policy", vest, dict(vest.named_parameters()), train, 0, [], {})
+        request = EvaluationRequest(Path(tmp) / "policy", garment_folders(store, made.garments.rows), rollouts,
+                                    workers=workers)  # fmt: skip
+        summary = evaluate_policy(request, Path(tmp) / "evaluation")
+    out |= {
+        "rollouts_per_hour": summary.rollouts_per_hour, "rollouts": rollouts, "workers": workers,
+        "mean_rollout_steps": float(np.mean([r["steps"] for r in summary.rows])),
+        "target_ms_per_chunk_keypoints": 20, "target_ms_per_chunk_image": 150, "target_rollouts_per_hour": 300,
+        "machine": _machine(),
+    }  # fmt: skip
+    return out
+
+
+@_probed
+def bench_train(steps: int = 5) -> dict:
+    """Training throughput per preset on a synthetic dataset of the real layout (t-shirt-sized keypoints;
+    224x224 video for the image preset): ``samples_per_second`` of whole optimizer steps (the preset's batch;
+    at most 8 for the image preset, whose batch of 64 takes minutes a step on a CPU) and of the loader alone."""
+    import torch
+
+    from stages.learning.config import PRESETS
+    from stages.learning.data import WindowSampler, load_demonstrations
+    from stages.learning.policy import DiffusionPolicy
+    from stages.learning.synthetic import write_synthetic_dataset
+    from stages.learning.train import fit_stats, pick_device
+
+    device = pick_device("auto")
+    out = {"benchmark": "train", "device": str(device), "threads": torch.get_num_threads(), "presets": {}}
+    with tempfile.TemporaryDirectory() as tmp:
+        for name, preset in PRESETS.items():
+            image = preset.policy.observation == "image"
+            root = write_synthetic_dataset(Path(tmp) / name, episodes=4, length=60, keypoints=14,
+                                           image_size_px=(224, 224) if image else None)  # fmt: skip
+            data = load_demonstrations([root], preset.policy.observation, tuple(preset.policy.image_size_px))
+            sampler = WindowSampler(data, preset.policy)
+            policy = DiffusionPolicy(preset.policy, fit_stats(data)).to(device)
+            optimizer = torch.optim.AdamW(policy.parameters(), lr=preset.train.learning_rate)
+            batch_size = min(preset.train.batch_size, 8) if image and device.type == "cpu" else preset.train.batch_size
+            rng = np.random.default_rng(0)
+            loader_s, step_s = 0.0, []
+            for i in range(steps + 1):  # the first step warms up
+                t0 = time.perf_counter()
+                batch = sampler.batch(rng.integers(0, len(sampler), batch_size), device)
+                t1 = time.perf_counter()
+                loss = policy.loss(batch)
+                optimizer.zero_grad()
+                loss.backward()
+                optimizer.step()
+                if device.type == "cuda":
+                    torch.cuda.synchronize()
+                if i:
+                    loader_s += t1 - t0
+                    step_s.append(time.perf_counter() - t0)
+            out["presets"][name] = {
+                "samples_per_second": batch_size * steps / sum(step_s),
+                "loader_samples_per_second": batch_size * steps / loader_s,
+                "batch_size": batch_size, "seconds_per_step": float(np.median(step_s)),
+                "parameters_m": sum(p.numel() for p in policy.parameters()) / 1e6,
+                "preset_steps": preset.train.steps,
+                "preset_hours_at_this_rate": preset.train.steps * preset.train.batch_size * sum(step_s)
+                / (batch_size * steps) / 3600,
+            }  # fmt: skip
+    out["machine"] = _machine()
+    return out
+
+
 BENCHMARKS: dict[str, Callable[..., dict | list[dict]]] = {
     "meshes": bench_meshes, "sim": bench_sim, "render": bench_render, "garments": bench_garments,
-    "paint": bench_paint, "demos": bench_demos, "ik": bench_ik, "writer": bench_writer,
+    "paint": bench_paint, "demos": bench_demos, "ik": bench_ik, "writer": bench_writer, "policy": bench_policy,
+    "train": bench_train,
 }  # fmt: skip

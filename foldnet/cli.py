@@ -16,12 +16,12 @@ def _data_flag(parser: argparse.ArgumentParser) -> None:
 
 
 def _template_path(name_or_path: str) -> Path:
-    from stages.garments import DEFAULT_TEMPLATES_DIR
+    from stages.garments import DEFAULT_TEMPLATES_DIR, TEMPLATES_ENV
 
     path = Path(name_or_path)
     if path.suffix in (".yaml", ".yml"):
         return path
-    folder = Path(os.environ.get("FOLDNET_TEMPLATES", DEFAULT_TEMPLATES_DIR))
+    folder = Path(os.environ.get(TEMPLATES_ENV, DEFAULT_TEMPLATES_DIR))
     candidate = folder / f"{name_or_path}.yaml"
     if not candidate.exists():
         known = ", ".join(sorted(p.stem for p in folder.glob("*.yaml")))
@@ -36,11 +36,13 @@ def cmd_demo(args: argparse.Namespace) -> int:
     def show(key: str, p: dict) -> None:
         failed = f", {p['failed']} failed" if p["failed"] else ""
         demos = f", {p['episodes']} demonstrations" if "episodes" in p else ""
+        demos += f", tiny policy folds {p['success_rate']:.0%} of held-out starts" if "success_rate" in p else ""
         print(f"  {key:14s} {p['valid']:4d}/{p['meshes']:<4d} valid meshes, {p['garments']:4d} textured garments"
               f"{demos}{failed}   preview: {p['garments_grid']}", flush=True)  # fmt: skip
 
-    print(f"FoldNet demo: templates -> meshes -> texture candidates -> garments -> demonstrations, {args.count} "
-          f"garments and {args.demos} demonstration attempts per template\n", flush=True)  # fmt: skip
+    print(f"FoldNet demo: templates -> meshes -> texture candidates -> garments -> demonstrations -> policies -> "
+          f"policy evaluations, {args.count} garments, {args.demos} demonstration attempts and {args.rollouts} "
+          f"evaluation rollouts of a tiny policy per template\n", flush=True)  # fmt: skip
     report = run_demo(
         resolve_data_root(args.data),
         count=args.count,
@@ -48,6 +50,7 @@ def cmd_demo(args: argparse.Namespace) -> int:
         edge_length_m=args.edge_length,
         on_partition=show,
         demos=args.demos,
+        rollouts=args.rollouts,
     )
     places = {"artifacts": f"{report.data_root}/artifacts"}
     places |= {f"manifest {name}": path for name, path in report.manifests.items()}
@@ -296,6 +299,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--edge-length", type=float, help=edge_help)
     p.add_argument("--demos", type=int, default=2, help="demonstration episodes to attempt per template (0: none)")
+    p.add_argument("--rollouts", type=int, default=2,
+                   help="evaluation rollouts of a tiny policy per template, trained on its demonstrations (0: none)")
     p.set_defaults(func=cmd_demo)
 
     p = sub.add_parser("ui", help="start the Dagster UI on 127.0.0.1 with the project's persistent instance")

@@ -13,6 +13,7 @@ from storage import ArtifactStore
 from .definitions import build_definitions
 from .defs.demonstrations import demonstrations
 from .defs.garments import garment_meshes, garment_templates
+from .defs.learning import policies, policy_evaluations
 from .defs.templates_sync import sync_templates
 from .defs.texturing import garments, texture_candidates
 from .instance import local_instance
@@ -34,10 +35,12 @@ def run_demo(
     templates_dir: str | None = None,
     on_partition: Callable[[str, dict], None] | None = None,
     demos: int = 2,
+    rollouts: int = 2,
 ) -> DemoReport:
     """One run per template partition through meshes, texture candidates and garments, then ``demos`` attempted
-    perfect-mode demonstrations per template (0: none), like backfills from the UI; ``on_partition`` reports
-    progress."""
+    perfect-mode demonstrations per template (0: none), like backfills from the UI; where episodes were kept, a
+    ``tiny`` policy (seconds of training: it folds nothing, it shows the lineage) and ``rollouts`` evaluation
+    rollouts of it on held-out garments (0: none). ``on_partition`` reports progress."""
     instance = local_instance(data_root)
     defs = build_definitions(data_root, templates_dir)
     resources = defs.resources
@@ -82,11 +85,31 @@ def run_demo(
             )  # fmt: skip
             meta = demo_run.asset_materializations_for_node("demonstrations")[0].metadata
             partitions[key] |= {"episodes": meta["dagster/row_count"].value, "dataset": meta["dataset"].value}
+            if rollouts and partitions[key]["episodes"]:
+                partitions[key] |= _learn(instance, resources, key, rollouts, edge_length_m)
         if on_partition is not None:
             on_partition(key, partitions[key])
     store = ArtifactStore(data_root)
     manifests = {name: f"{store.root}/manifests/{name}" for name in store.manifest_names()}
     return DemoReport(store.root, str(Path(instance.root_directory)), manifests, partitions)
+
+
+def _learn(instance, resources, key: str, rollouts: int, edge_length_m: float | None) -> dict:
+    """A tiny policy on the template's perfect demonstrations and its evaluation on ``rollouts`` held-out starts."""
+    evaluation = {"rollouts": rollouts, "garments": rollouts, "workers": 1, "videos": 1, "max_steps": 100}
+    run = dg.materialize(
+        [garment_templates, garment_meshes, texture_candidates, garments, demonstrations, policies, policy_evaluations],
+        selection=[policies, policy_evaluations], instance=instance, resources=resources, partition_key=key,
+        run_config={"ops": {"policies": {"config": {"preset": "tiny"}},
+                            "policy_evaluations": {"config": evaluation | (
+                                {"edge_length_m": edge_length_m} if edge_length_m else {})}},
+                    "loggers": {"console": {"config": {"log_level": "WARNING"}}}},
+        tags={"foldnet/source": "demo"},
+    )  # fmt: skip
+    policy = run.asset_materializations_for_node("policies")[0].metadata
+    meta = run.asset_materializations_for_node("policy_evaluations")[0].metadata
+    return {"policy": policy["policy"].value, "success_rate": meta["success_rate"].value,
+            "evaluation": meta["evaluation"].value}  # fmt: skip
 
 
 def _grid(metadata) -> str | None:

@@ -29,3 +29,14 @@ def test_the_writer_benchmark_reports_times():
     result = bench_writer(steps=6, sizes=((64, 48),))
     assert result["benchmark"] == "writer" and result["encoder"] == "libx264"
     assert result["write_s_64x48"] > 0 and result["encode_fps_64x48"] > 0
+
+
+def test_the_train_benchmark_reports_training_and_loader_rates_per_preset(monkeypatch):
+    from stages.learning import config
+
+    monkeypatch.setattr(config, "PRESETS", {"tiny": config.PRESETS["tiny"]})  # the others take minutes on a CPU
+    from foldnet.bench import bench_train
+
+    result = bench_train(steps=2)["presets"]["tiny"]
+    assert result["samples_per_second"] > 0 and result["loader_samples_per_second"] > result["samples_per_second"]
+    assert result["batch_size"] == config.PRESETS["tiny"].train.batch_size and result["parameters_m"] < 1

@@ -10,7 +10,7 @@ import pyarrow.parquet  # noqa: F401  (fail early if the manifest reader is miss
 import pytest
 
 from foldnet.cli import main
-from storage import ArtifactStore
+from storage import ArtifactStore, lineage
 
 REPO = Path(__file__).resolve().parent.parent
 
@@ -39,7 +39,7 @@ def test_demo_end_to_end_then_lineage(tmp_path):
     env = {k: v for k, v in os.environ.items() if k != "DAGSTER_HOME"}
     done = subprocess.run(
         [sys.executable, "-m", "foldnet.cli", "demo", "--data", str(data), "--count", "2", "--demos", "1",
-         "--edge-length", "0.045"],
+         "--rollouts", "1", "--edge-length", "0.045"],
         cwd=REPO, env=env, capture_output=True, text=True, timeout=600,
     )  # fmt: skip
     assert done.returncode == 0, done.stderr[-2000:]
@@ -70,11 +70,20 @@ def test_demo_end_to_end_then_lineage(tmp_path):
     for root in {e["dataset_root"] for e in episodes}:
         assert validate_dataset(Path(root)) == []
 
+    # where episodes were kept, a tiny policy and its evaluation, reaching back to the template
+    trained = {e["template_name"] for e in episodes}
+    policies = store.manifest("policies").read().to_pylist()
+    evaluations = store.manifest("policy_evaluations").read().to_pylist()
+    assert {p["template_name"] for p in policies} == {e["template_name"] for e in evaluations} == trained
+    assert all(e["rollouts"] == 1 and e["policy_id"] in {p["id"] for p in policies} for e in evaluations)
+    kinds = {n["kind"] for n in lineage(store, evaluations[0]["id"]).ancestors}
+    assert {"policy", "episode", "garment", "template"} <= kinds
+
     # the runs are in the persistent instance the UI will read
     from dagster import DagsterInstance
 
     instance = DagsterInstance.from_config(str(data / "dagster"))
-    assert len(instance.get_runs()) == 10  # per template: meshes -> garments, then demonstrations
+    assert len(instance.get_runs()) == 10 + len(trained)  # per template: meshes -> garments, demonstrations, learning
 
 
 def test_sim_command_writes_frames_and_pictures(tmp_path):

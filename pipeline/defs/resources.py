@@ -9,12 +9,11 @@ from pathlib import Path
 
 import dagster as dg
 
-from stages.garments import DEFAULT_TEMPLATES_DIR
+from stages.garments import DEFAULT_TEMPLATES_DIR, TEMPLATES_ENV
 from stages.texturing.combine import Providers
 from stages.texturing.providers import DEFAULT_DESCRIBER, DEFAULT_JUDGE, DEFAULT_PAINTER, build_providers
 from storage import ArtifactStore, resolve_data_root
 
-TEMPLATES_ENV = "FOLDNET_TEMPLATES"
 
 
 class StoreResource(dg.ConfigurableResource):

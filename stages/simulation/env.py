@@ -41,8 +41,8 @@ class SimConfig(BaseModel):
     backend: Backend = "cpu"
     control_dt_s: float = Field(0.05, gt=0, le=0.5, description="simulated time per env step (one action)")
     substeps: int = Field(20, ge=1, le=200, description="solver substeps per env step")
-    # 4 per 0.05 s: half folds of the five templates (garments 0-3 each) end with 0-1.7 % of faces crossed, mean
-    # 0.46 %; 6 with the travel estimated from the last step's motion (lagging the velocity): 0.05-2.5 %, mean 0.52 %
+    # 4 per 0.05 s keeps a half fold's crossed faces well under the 2 % the tests allow (the figures per setting:
+    # docs/simulator-performance.md)
     collision_detections: int = Field(
         4, ge=1, le=200,
         description="how often self-collision candidates are searched at most: every substeps // n substeps "

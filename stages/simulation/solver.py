@@ -613,8 +613,7 @@ class ClothSolver:
         ti.loop_config(serialize=_SERIAL)
         for f in range(n_faces):
             # Read from fields inside the loop: values from the kernel's top level become global temporaries,
-            # which a parallel loop reloads on every use (before this and _boxes_overlap, a 4K half fold's faces'
-            # passes on the parallel path took 14-17 % longer on one CPU thread)
+            # which a parallel loop reloads on every use (measured: docs/simulator-performance.md)
             grid_lo, grid_hi, size = self.grid_box[0], self.grid_box[1], self.grid_box[2]
             origin, dims, used = self.grid_shape[0], self.grid_shape[1], self.grid_used[None]
             t = self.face[f]
@@ -687,7 +686,7 @@ class ClothSolver:
                             side = self.previous_side[i, m]
                     count = self._insert_candidate(i, count, f, ti.abs(signed), side)
             # only a still vertex's: a sliding one leaves the kept face for a dropped one before the next search
-            # (with the moving ones' dropped too, a vest's half fold ended with 2.3 % of faces crossed, not 1.1 %)
+            # (dropping the moving ones' too doubled the faces crossed: docs/simulator-performance.md)
             if self.active[i] == 0:
                 count = self._drop_same_points(i, count, _SAME_POINT * thickness_m)
             self.n_candidates[i] = count
@@ -744,7 +743,7 @@ class ClothSolver:
         near = False
         first, last = self.ring_start[i], self.ring_start[i + 1]  # never empty: a ring holds its vertex
         # The ring's ids are sorted, and the layers' vertices are numbered apart: a face of the other layer has no
-        # corner within the ring's id range (true of 95 % of a flat 4K shirt's pairs that are not neighbours)
+        # corner within the ring's id range (true of most pairs that are not neighbours)
         lowest, highest = self.ring_id[first], self.ring_id[last - 1]
         if ((lowest <= t[0] and t[0] <= highest) or (lowest <= t[1] and t[1] <= highest)
                 or (lowest <= t[2] and t[2] <= highest)):  # fmt: skip
