@@ -231,6 +231,21 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_experiment(args: argparse.Namespace) -> int:
+    from foldnet.experiments import policy_experiment
+    from storage import resolve_data_root
+
+    result = policy_experiment(Path(resolve_data_root(args.data)), Path(args.out), args.template, args.demos,
+                               args.garments, args.preset, args.steps, args.rollouts, args.workers, args.videos,
+                               args.seed, args.eval_seed)  # fmt: skip
+    e = result["evaluation"]
+    print(f"{result['template']}: {result['demonstrations']['kept']} demonstrations -> {result['preset']} policy "
+          f"({result['training']['steps']} steps) -> {e['successes']}/{e['rollouts']} held-out rollouts folded "
+          f"({e['success_rate']:.0%}, 95% CI {e['interval_95'][0]:.0%}-{e['interval_95'][1]:.0%}); "
+          f"{args.out}/result.json")  # fmt: skip
+    return 0
+
+
 def cmd_sim(args: argparse.Namespace) -> int:
     from stages.garments.generate import garment_seed
     from stages.garments.io import load_garment
@@ -374,6 +389,22 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--edge-length", type=float, default=MeshConfig.edge_length_m,
                    help="mesh edge length of the garments, metres (default %(default)s)")  # fmt: skip
     p.set_defaults(func=cmd_evaluate)
+
+    p = sub.add_parser("experiment", help="reproducible experiments; results (JSON + PNG) in --out")
+    p.add_argument("name", choices=["policy"], help="policy: demonstrations -> a policy -> held-out evaluation")
+    _data_flag(p)
+    p.add_argument("--out", required=True, help="results folder, e.g. docs/experiments/policy-vest-cpu")
+    p.add_argument("--template", default="vest")
+    p.add_argument("--demos", type=int, default=300, help="perfect-mode demonstrations to attempt")
+    p.add_argument("--garments", type=int, default=100, help="training garments")
+    p.add_argument("--preset", choices=list(PRESETS), default="cpu")
+    p.add_argument("--steps", type=int, help="optimizer steps (default: the preset's)")
+    p.add_argument("--rollouts", type=int, default=50, help="held-out rollouts, one garment each")
+    p.add_argument("--workers", type=int, default=2)
+    p.add_argument("--videos", type=int, default=50, help="rollouts recorded (strips of a success and a failure kept)")
+    p.add_argument("--seed", type=int, default=0, help="training garments and starts")
+    p.add_argument("--eval-seed", type=int, default=1, help="held-out garments and starts")
+    p.set_defaults(func=cmd_experiment)
 
     p = sub.add_parser("sim", help="drop, drag or half-fold a garment in the cloth simulator; write the frames")
     source = p.add_mutually_exclusive_group(required=True)

@@ -48,10 +48,15 @@ def test_demo_end_to_end_then_lineage(tmp_path):
     assert (data / "dagster" / "dagster.yaml").exists() and str(data / "dagster") in done.stdout
 
     store = ArtifactStore(data)
+    # the held-out garments the tiny policies were evaluated on are made by the evaluation: one per trained template
+    evaluations = store.manifest("policy_evaluations").read().to_pylist()
+    held_out = {g for e in evaluations for g in e["parent_ids"][1:]}
     meshes = store.manifest("meshes").read().to_pylist()
-    assert len(meshes) == 10 and all(r["valid"] and r["run_id"] for r in meshes)
+    assert len(meshes) == 10 + len(held_out) and all(r["valid"] and r["run_id"] for r in meshes)
     garments = store.manifest("garments").read().to_pylist()
-    assert len(garments) == 10 and {g["mesh_id"] for g in garments} == {m["id"] for m in meshes}
+    assert held_out <= {g["id"] for g in garments} and len(garments) == len(meshes)
+    assert {g["mesh_id"] for g in garments} == {m["id"] for m in meshes}
+    garments = [g for g in garments if g["id"] not in held_out]
     assert all((data / "previews" / asset / "vest.png").exists() for asset in ("texture_candidates", "garments"))
     out = subprocess.run(
         [sys.executable, "-m", "foldnet.cli", "lineage", garments[0]["id"], "--data", str(data)],
@@ -73,7 +78,6 @@ def test_demo_end_to_end_then_lineage(tmp_path):
     # where episodes were kept, a tiny policy and its evaluation, reaching back to the template
     trained = {e["template_name"] for e in episodes}
     policies = store.manifest("policies").read().to_pylist()
-    evaluations = store.manifest("policy_evaluations").read().to_pylist()
     assert {p["template_name"] for p in policies} == {e["template_name"] for e in evaluations} == trained
     assert all(e["rollouts"] == 1 and e["policy_id"] in {p["id"] for p in policies} for e in evaluations)
     kinds = {n["kind"] for n in lineage(store, evaluations[0]["id"]).ancestors}

@@ -95,7 +95,8 @@ def policy_evaluations(context: dg.AssetExecutionContext, config: PolicyEvaluati
     artifact_store = store.store()
     policy_row = artifact_store.manifest("policies").rows(policies)[0]
     meshes = MeshSetRequest(templates.path(context.partition_key), count=config.garments, seed=config.garments_seed,
-                            config=MeshConfig(edge_length_m=config.edge_length_m))  # fmt: skip
+                            config=MeshConfig(edge_length_m=config.edge_length_m),
+                            partition=context.partition_key, run_id=context.run.run_id)  # fmt: skip
     made = textured_garments(artifact_store, meshes)
     rollout = RolloutConfig(max_steps=config.max_steps)
     row = evaluate_policy_artifact(artifact_store, policy_row, made.garments.rows, config.rollouts, config.seed,

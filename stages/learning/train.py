@@ -70,21 +70,25 @@ def train_policy(datasets: list[Path], policy_config: PolicyConfig, train_config
     ema = EMAModel(policy.parameters(), decay=train_config.ema_max_decay, use_ema_warmup=True,
                    power=train_config.ema_power)  # fmt: skip
     rng = np.random.default_rng(train_config.seed)
-    step, losses = 0, []
+    step, losses, seconds_before = 0, [], 0.0
     if resume and (out / TRAINING_STATE).exists():
-        step, losses, rng = _restore(out, policy, optimizer, schedule, ema, data, policy_config, train_config)
+        step, losses, rng, seconds_before = _restore(out, policy, optimizer, schedule, ema, data, policy_config,
+                                                     train_config)  # fmt: skip
     extra = (extra or {}) | {"environment_names": data.environment_names}
+    start, loader_s, first_step = time.perf_counter(), 0.0, step
 
     def checkpoint() -> None:
+        seconds = seconds_before + time.perf_counter() - start
+        extra.update(train_seconds=seconds, samples_per_second=step * train_config.batch_size / seconds)
         ema_weights = dict(zip((n for n, _ in policy.named_parameters()), ema.shadow_params))
         save_checkpoint(out, policy, ema_weights, train_config, step, data.datasets, extra)
-        state = {"step": step, "losses": losses, "optimizer": optimizer.state_dict(), "rng": rng.bit_generator.state,
+        state = {"step": step, "losses": losses, "seconds": seconds, "optimizer": optimizer.state_dict(),
+                 "rng": rng.bit_generator.state,
                  "schedule": schedule.state_dict(), "ema": ema.state_dict(), "torch_rng": torch.get_rng_state()}
         with atomic_path(out / TRAINING_STATE) as tmp:  # a crash mid-save keeps the last checkpoint whole
             torch.save(state, tmp)
         plot_loss(losses, out / LOSS_CURVE)
 
-    start, loader_s, first_step = time.perf_counter(), 0.0, step
     policy.train()
     bar = tqdm(total=train_config.steps, initial=step, desc="train", unit="step", disable=not progress)
     try:
@@ -135,7 +139,7 @@ def _restore(out, policy, optimizer, schedule, ema, data: Demonstrations, policy
     torch.set_rng_state(state["torch_rng"])
     rng = np.random.default_rng()
     rng.bit_generator.state = state["rng"]
-    return state["step"], list(state["losses"]), rng
+    return state["step"], list(state["losses"]), rng, float(state.get("seconds", 0.0))
 
 
 def plot_loss(losses: list[float], path: Path) -> None:

@@ -223,11 +223,12 @@ def textured_garments(
 ) -> TexturedGarments:  # fmt: skip
     """Meshes -> candidate sets -> garments of one template, made or found in ``store``: the chain the pipeline's
     assets run, for callers without Dagster (the CLI, benchmarks). The texturing seed is the meshes' seed;
-    ``providers`` default to the offline ones."""
+    ``providers`` default to the offline ones; the meshes' partition and run are recorded on every row."""
     mesh_rows = generate_meshes(store, meshes, progress=progress).mesh_rows
-    request = TexturingRequest(mesh_rows, config or TexturingConfig(), meshes.seed)
+    request = TexturingRequest(mesh_rows, config or TexturingConfig(), meshes.seed, meshes.partition, meshes.run_id)
     candidates = make_texture_candidates(store, request, providers or Providers(), progress)
-    return TexturedGarments(candidates, make_garments(store, candidates.rows, mesh_rows, progress=progress))
+    made = make_garments(store, candidates.rows, mesh_rows, meshes.partition, meshes.run_id, progress=progress)
+    return TexturedGarments(candidates, made)
 
 
 def _artifact_row(
