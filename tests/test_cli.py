@@ -137,3 +137,17 @@ def test_flag_defaults_are_the_configs():
     assert demos.size == f"{DemoConfig().width_px}x{DemoConfig().height_px}"
     assert garments.candidates == TexturingConfig().candidates
     assert build_providers(garments.describer, garments.painter, garments.judge).names() == Providers().names()
+
+
+def test_train_then_evaluate_commands_check_what_the_policy_observes(tmp_path, capsys):
+    from stages.learning.synthetic import write_synthetic_dataset
+
+    dataset = write_synthetic_dataset(tmp_path / "synthetic", episodes=2, length=10, keypoints=4)
+    policy = tmp_path / "policy"
+    assert main(["train", "--data", str(dataset), "--preset", "tiny", "--steps", "3", "--out", str(policy)]) == 0
+    assert "3 steps on 2 episodes" in capsys.readouterr().out and (policy / "model.safetensors").is_file()
+    with pytest.raises(SystemExit, match="--resume"):
+        main(["train", "--data", str(dataset), "--preset", "tiny", "--out", str(policy)])
+    with pytest.raises(SystemExit, match="observes 4 keypoints .* vests with other keypoints"):
+        main(["evaluate", "--policy", str(policy), "--template", "vest", "--count", "1", "--data", str(tmp_path / "d"),
+              "--out", str(tmp_path / "eval"), "--edge-length", "0.045"])

@@ -34,7 +34,7 @@ from stages.garments.keypoints import DETECTOR_CHANNELS, Category
 from stages.simulation.action import GRIPPERS, make_action, parse_action, state_of
 from stages.simulation.env import Observation, ResetOptions
 
-from .checkpoint import load_policy, training_garments
+from .checkpoint import load_policy, read_config, training_garments
 from .policy import DiffusionPolicy
 
 Ending = str  # "stalled" | "max_steps" | "diverged"
@@ -263,6 +263,18 @@ def check_held_out(policy_dir: Path, garments: list[tuple[str, str]]) -> None:
                          f"(e.g. {sorted(seen)[0]}): evaluate on held-out garments (another --seed)")  # fmt: skip
 
 
+def check_observes(policy_dir: Path, garments: list[tuple[str, str]]) -> None:
+    """A keypoints policy reads the keypoints of the category it was trained on: refuse other garments."""
+    from stages.folding.observation import environment_state_names
+
+    names = read_config(policy_dir).get("environment_names")
+    categories = {load_garment(folder).category for _, folder in garments}
+    for category in categories:
+        if names is not None and names != environment_state_names(category):
+            raise ValueError(f"{policy_dir} observes {len(names) // 3} keypoints ({names[0].split('.')[0]}, ...); "
+                             f"these garments are {category}s with other keypoints: one policy per template")  # fmt: skip
+
+
 def _results(tasks: list[RolloutTask], workers: int) -> Iterator[RolloutResult]:
     if workers <= 1:
         yield from map(rollout_worker, tasks)
@@ -285,6 +297,7 @@ def evaluate_policy(request: EvaluationRequest, out: Path, progress: bool = Fals
 
     out = Path(out)
     check_held_out(Path(request.policy_dir), request.garments)
+    check_observes(Path(request.policy_dir), request.garments)
     tasks = [
         RolloutTask(str(Path(request.policy_dir).resolve()), *request.garments[i % len(request.garments)],
                     episode_seed(request.seed, i), request.config, i < request.videos)

@@ -115,3 +115,18 @@ def test_training_reduces_the_loss_on_a_learnable_mapping(tmp_path):
     losses = torch.load(tmp_path / "p" / "training_state.pt", weights_only=False)["losses"]
     assert np.mean(losses[-20:]) < 0.9 * np.mean(losses[:20]), (np.mean(losses[:20]), np.mean(losses[-20:]))
     assert result.loader_samples_per_second > 3 * result.samples_per_second
+
+
+def test_open_loop_error_is_zero_only_for_the_expert_s_own_actions(tmp_path):
+    from stages.learning.diagnose import open_loop_error
+
+    root = synthetic_dataset(tmp_path / "d", episodes=2, length=12)
+    preset = PRESETS["tiny"]
+    train_policy([root], preset.policy, preset.train.model_copy(update={"steps": 2}), tmp_path / "p", progress=False)
+    policy = load_policy(tmp_path / "p")
+    data = load_demonstrations([root], "keypoints")
+    error = open_loop_error(policy, data, samples=16)
+    assert error["left_median_mm"] > 1 and 0 <= error["grip_mismatch"] <= 1  # an untrained policy is far off
+    policy.sample_chunk = lambda obs, generator=None: obs["action"]  # a stand-in that returns the expert's chunk
+    exact = open_loop_error(policy, data, samples=16)
+    assert exact["left_median_mm"] == exact["right_mean_mm"] == exact["grip_mismatch"] == 0
