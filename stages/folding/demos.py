@@ -29,7 +29,7 @@ from stages.simulation.env import ResetOptions
 from stages.texturing.export import load_texture
 from storage import ArtifactStore, artifact_id, canonical_json, content_hash
 
-from .episode import DEMO_SIM, EpisodeConfig, Mode, fold_score, reference_fold, run_episode
+from .episode import DEMO_SIM, EpisodeConfig, Mode, ReferenceFolds, fold_score, run_episode
 from .expert import NoiseConfig
 from .metric import FoldMetricConfig
 from .observation import ENVIRONMENT_STATE_KEY, environment_state_feature
@@ -112,7 +112,7 @@ class _WorkerContext:
         self.env = ClothEnv(DEMO_SIM)
         self.ik = BimanualIK()
         self.renderers: dict[tuple[int, int], Renderer] = {}
-        self.references: dict[tuple, np.ndarray] = {}
+        self.references = ReferenceFolds()
 
     def renderer(self, width: int, height: int) -> Renderer:
         if (width, height) not in self.renderers:
@@ -137,10 +137,8 @@ def demo_worker(task: EpisodeTask) -> EpisodeOutcome:
         frames.append((obs.vertices.astype(np.float32), grippers))
 
     episode = run_episode(ctx.env, garment, task.seed, cfg.episode_config(), on_step=keep)
-    key = (task.garment_id, episode.strategy, episode.flipped)
-    if key not in ctx.references:
-        ctx.references[key] = reference_fold(ctx.env, garment, episode.strategy, episode.flipped)
-    distance, success = fold_score(episode, ctx.references[key], cfg.metric)
+    reference = ctx.references.get(ctx.env, task.garment_id, garment, episode.strategy, episode.flipped)
+    distance, success = fold_score(episode, reference, cfg.metric)
     prepared, ik_failures = None, 0
     if success:
         renderer = ctx.renderer(cfg.width_px, cfg.height_px)

@@ -192,6 +192,19 @@ def reference_fold(env: ClothEnv, garment: GarmentMesh, strategy: str | None, fl
     return episode.final_vertices
 
 
+class ReferenceFolds:
+    """mesh_gt per (garment id, strategy, flip), folded once per process: episodes and rollouts repeat garments."""
+
+    def __init__(self) -> None:
+        self._made: dict[tuple[str, str, bool], np.ndarray] = {}
+
+    def get(self, env: ClothEnv, garment_id: str, garment: GarmentMesh, strategy: str, flipped: bool) -> np.ndarray:
+        key = (garment_id, strategy, flipped)
+        if key not in self._made:
+            self._made[key] = reference_fold(env, garment, strategy, flipped)
+        return self._made[key]
+
+
 def fold_score(episode: Episode, reference_m: np.ndarray, metric: FoldMetricConfig = FoldMetricConfig()):
     """(mean aligned vertex distance to mesh_gt in metres, success); infinity where the episode's simulation or
     mesh_gt's blew up."""

@@ -158,10 +158,10 @@ def _frame_cache(videos: list[tuple[Path, int]], total: int, size: tuple[int, in
     else:
         out = np.zeros((total, h, w, 3), np.uint8)
     at = 0
-    for path, n in videos:
-        frames = decode_video(path)
+    for video, n in videos:
+        frames = decode_video(video)
         if len(frames) != n:
-            raise ValueError(f"{path}: {len(frames)} frames, its parquet has {n} rows")
+            raise ValueError(f"{video}: {len(frames)} frames, its parquet has {n} rows")
         if frames.shape[1:3] != (h, w):
             frames = np.stack([np.asarray(Image.fromarray(f).resize((w, h), Image.BILINEAR)) for f in frames])
         out[at : at + n] = frames

@@ -24,7 +24,7 @@ from scipy.stats import binomtest
 from tqdm import tqdm
 
 from stages.folding.demos import DemoConfig, episode_seed
-from stages.folding.episode import DEMO_SIM, diverged, reference_fold
+from stages.folding.episode import DEMO_SIM, ReferenceFolds, diverged
 from stages.folding.metric import FoldMetricConfig, aligned_distance
 from stages.folding.monitor import GraspMonitor, MonitorConfig
 from stages.folding.observation import environment_state
@@ -141,7 +141,7 @@ class _Context:
         torch.set_num_threads(1)  # the workers fill the cores, not torch's threads
         self.env = ClothEnv(DEMO_SIM)
         self.policies: dict[str, DiffusionPolicy] = {}
-        self.references: dict[tuple, np.ndarray] = {}
+        self.references = ReferenceFolds()
         self.renderer = None
 
     def policy(self, folder: str) -> DiffusionPolicy:
@@ -206,10 +206,7 @@ def rollout_worker(task: RolloutTask) -> RolloutResult:
         for _ in range(cfg.settle_steps):
             obs = ctx.env.step(PARK)
     strategy = strategy_for(garment.category, cfg.strategy)[0]
-    key = (task.garment_id, strategy, obs.flipped)
-    if key not in ctx.references:
-        ctx.references[key] = reference_fold(ctx.env, garment, strategy, obs.flipped)
-    reference = ctx.references[key]
+    reference = ctx.references.get(ctx.env, task.garment_id, garment, strategy, obs.flipped)
     blown_up = ended == "diverged" or diverged(obs.vertices) or diverged(reference)
     distance = float("inf") if blown_up else aligned_distance(obs.vertices, reference)
     return RolloutResult(

@@ -130,3 +130,20 @@ def test_open_loop_error_is_zero_only_for_the_expert_s_own_actions(tmp_path):
     policy.sample_chunk = lambda obs, generator=None: obs["action"]  # a stand-in that returns the expert's chunk
     exact = open_loop_error(policy, data, samples=16)
     assert exact["left_median_mm"] == exact["right_mean_mm"] == exact["grip_mismatch"] == 0
+
+
+def test_image_mode_trains_from_the_head_camera_video_through_a_frame_cache(tmp_path):
+    root = write_synthetic_dataset(tmp_path / "d", episodes=2, length=8, keypoints=0, image_size_px=(32, 48))
+    tiny = PRESETS["tiny"]
+    policy_config = tiny.policy.model_copy(update={"observation": "image", "image_size_px": (32, 32)})
+    out = tmp_path / "p"
+    train_policy([root], policy_config, tiny.train.model_copy(update={"steps": 2, "batch_size": 2}), out,
+                 progress=False)  # fmt: skip
+    cache = list((out / "frame_cache").glob("frames-*.u8"))
+    assert len(cache) == 1 and cache[0].stat().st_size == 16 * 32 * 32 * 3  # decoded once, resized to the input
+    data = load_demonstrations([root], "image", (32, 32), out / "frame_cache")
+    assert data.images.shape == (16, 32, 32, 3) and data.environment_state is None
+    policy = load_policy(out)
+    batch = WindowSampler(data, policy.config).batch(np.array([0, 9]))
+    assert batch["image"].shape == (2, 2, 3, 32, 32) and batch["image"].dtype == torch.uint8
+    assert policy.sample_chunk(batch).shape == (2, tiny.policy.horizon, ACTION_DIM)
