@@ -57,6 +57,8 @@ class TrainConfig(BaseModel):
     ema_power: float = Field(0.75, gt=0, description="EMA warm-up power (decay 1 - (1 + step)^-power)")
     ema_max_decay: float = Field(0.9999, gt=0, lt=1)
     checkpoint_every: int = Field(5_000, ge=1, description="steps between checkpoints (and at the end)")
+    open_loop_samples: int = Field(256, ge=0, description="frames each checkpoint's open-loop error is measured on "
+                                   "(0: not measured)")  # fmt: skip
     seed: int = 0
     device: Literal["auto", "cpu", "cuda"] = "auto"
     threads: int | None = Field(None, ge=1, description="torch CPU threads (default: torch's)")
@@ -74,7 +76,7 @@ PRESETS: dict[str, Preset] = {
     "tiny": Preset(
         policy=PolicyConfig(down_dims=(16, 32), step_embed_dim=16, observation_feature_dim=16, state_feature_dim=16,
                             n_groups=4, train_timesteps=20, inference_steps=4),
-        train=TrainConfig(steps=20, batch_size=8, warmup_steps=2, checkpoint_every=10),
+        train=TrainConfig(steps=20, batch_size=8, warmup_steps=2, checkpoint_every=10, open_loop_samples=16),
     ),  # fmt: skip
     # keypoints mode sized for well under an hour on 2 CPU cores: torch's CPU convolutions on such short sequences
     # are far from peak, so the U-Net is narrow (1.6M parameters; docs/policy-learning.md has what it reaches)

@@ -18,6 +18,7 @@ from storage.atomic import atomic_path
 from .checkpoint import LOSS_CURVE, TRAINING_STATE, read_config, save_checkpoint
 from .config import PolicyConfig, TrainConfig
 from .data import Demonstrations, WindowSampler, load_demonstrations
+from .diagnose import open_loop_error
 from .normalize import RangeStats
 from .policy import BINARY_DIMS, DiffusionPolicy, PolicyStats
 
@@ -70,24 +71,35 @@ def train_policy(datasets: list[Path], policy_config: PolicyConfig, train_config
     ema = EMAModel(policy.parameters(), decay=train_config.ema_max_decay, use_ema_warmup=True,
                    power=train_config.ema_power)  # fmt: skip
     rng = np.random.default_rng(train_config.seed)
-    step, losses, seconds_before = 0, [], 0.0
+    step, losses, seconds_before, open_loop = 0, [], 0.0, []
     if resume and (out / TRAINING_STATE).exists():
-        step, losses, rng, seconds_before = _restore(out, policy, optimizer, schedule, ema, data, policy_config,
-                                                     train_config)  # fmt: skip
+        step, losses, rng, seconds_before, open_loop = _restore(out, policy, optimizer, schedule, ema, data,
+                                                                policy_config, train_config)  # fmt: skip
     extra = (extra or {}) | {"environment_names": data.environment_names}
     start, loader_s, first_step = time.perf_counter(), 0.0, step
 
     def checkpoint() -> None:
         seconds = seconds_before + time.perf_counter() - start
-        extra.update(train_seconds=seconds, samples_per_second=step * train_config.batch_size / seconds)
+        if train_config.open_loop_samples:  # the EMA weights (what is evaluated) against the demonstrations
+            ema.store(policy.parameters())
+            ema.copy_to(policy.parameters())
+            policy.eval()
+            try:
+                open_loop.append({"step": step} | open_loop_error(policy, data, train_config.open_loop_samples))
+            finally:
+                ema.restore(policy.parameters())
+                policy.train()
+        extra.update(train_seconds=seconds, samples_per_second=step * train_config.batch_size / seconds,
+                     open_loop_error=open_loop[-1] if open_loop else None)  # fmt: skip
         ema_weights = dict(zip((n for n, _ in policy.named_parameters()), ema.shadow_params))
         save_checkpoint(out, policy, ema_weights, train_config, step, data.datasets, extra)
-        state = {"step": step, "losses": losses, "seconds": seconds, "optimizer": optimizer.state_dict(),
+        state = {"step": step, "losses": losses, "seconds": seconds, "open_loop": open_loop,
+                 "optimizer": optimizer.state_dict(),
                  "rng": rng.bit_generator.state,
                  "schedule": schedule.state_dict(), "ema": ema.state_dict(), "torch_rng": torch.get_rng_state()}
         with atomic_path(out / TRAINING_STATE) as tmp:  # a crash mid-save keeps the last checkpoint whole
             torch.save(state, tmp)
-        plot_loss(losses, out / LOSS_CURVE)
+        plot_loss(losses, out / LOSS_CURVE, open_loop)
 
     policy.train()
     bar = tqdm(total=train_config.steps, initial=step, desc="train", unit="step", disable=not progress)
@@ -139,17 +151,20 @@ def _restore(out, policy, optimizer, schedule, ema, data: Demonstrations, policy
     torch.set_rng_state(state["torch_rng"])
     rng = np.random.default_rng()
     rng.bit_generator.state = state["rng"]
-    return state["step"], list(state["losses"]), rng, float(state.get("seconds", 0.0))
+    # runs saved before time and open-loop tracking (policy-1 of 2026-12-21) lack them
+    return state["step"], list(state["losses"]), rng, float(state.get("seconds", 0.0)), list(state.get("open_loop", []))
 
 
-def plot_loss(losses: list[float], path: Path) -> None:
-    """The training loss per step and its running mean, log scale."""
+def plot_loss(losses: list[float], path: Path, open_loop: list[dict] | None = None) -> None:
+    """The training loss per step and its running mean (log scale) and, where measured, the open-loop error of the
+    checkpoints (see :func:`open_loop_error`)."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    fig, ax = plt.subplots(figsize=(6, 3.5), dpi=100)
+    fig, axes = plt.subplots(1, 2 if open_loop else 1, figsize=(11 if open_loop else 6, 3.5), dpi=100, squeeze=False)
+    ax = axes[0, 0]
     if losses:
         steps = np.arange(1, len(losses) + 1)
         window = max(1, len(losses) // 50)
@@ -160,6 +175,15 @@ def plot_loss(losses: list[float], path: Path) -> None:
     ax.set_xlabel("step")
     ax.set_ylabel("masked denoising loss")
     ax.legend()
+    if open_loop:
+        ax = axes[0, 1]
+        steps = [r["step"] for r in open_loop]
+        for g in ("left", "right"):
+            ax.plot(steps, [r[f"{g}_median_mm"] for r in open_loop], marker="o", label=f"{g} gripper, median")
+        ax.set_xlabel("step")
+        ax.set_ylabel("open-loop action error (mm)")
+        ax.set_ylim(bottom=0)
+        ax.legend()
     fig.tight_layout()
     fig.savefig(path)
     plt.close(fig)
