@@ -513,7 +513,8 @@ def bench_policy(rollouts: int = 4, workers: int = 2) -> dict:
         made = textured_garments(store, MeshSetRequest(DEFAULT_TEMPLATES_DIR / "vest.yaml", count=2, seed=1))
         vest = DiffusionPolicy(PRESETS["cpu"].policy, _policy_stats(30))
         train = PRESETS["cpu"].train
-        save_checkpoint(Path(tmp) / "policy", vest, dict(vest.named_parameters()), train, 0, [], {})
+        weights = {name: p.detach().clone() for name, p in vest.named_parameters()}  # the EMA of an untrained net
+        save_checkpoint(Path(tmp) / "policy", vest, weights, train, 0, [], {})
         request = EvaluationRequest(Path(tmp) / "policy", garment_folders(store, made.garments.rows), rollouts,
                                     workers=workers)  # fmt: skip
         summary = evaluate_policy(request, Path(tmp) / "evaluation")

@@ -237,9 +237,9 @@ def cmd_experiment(args: argparse.Namespace) -> int:
 
     result = policy_experiment(Path(resolve_data_root(args.data)), Path(args.out), args.template, args.demos,
                                args.garments, args.preset, args.steps, args.rollouts, args.workers, args.videos,
-                               args.seed, args.eval_seed)  # fmt: skip
+                               args.seed, args.eval_seed, args.max_steps, args.edge_length)  # fmt: skip
     e = result["evaluation"]
-    print(f"{result['template']}: {result['demonstrations']['kept']} demonstrations -> {result['preset']} policy "
+    print(f"{result['template']}: {result['demonstrations']['episodes']} demonstrations -> {result['preset']} policy "
           f"({result['training']['steps']} steps) -> {e['successes']}/{e['rollouts']} held-out rollouts folded "
           f"({e['success_rate']:.0%}, 95% CI {e['interval_95'][0]:.0%}-{e['interval_95'][1]:.0%}); "
           f"{args.out}/result.json")  # fmt: skip
@@ -404,6 +404,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--videos", type=int, default=50, help="rollouts recorded (strips of a success and a failure kept)")
     p.add_argument("--seed", type=int, default=0, help="training garments and starts")
     p.add_argument("--eval-seed", type=int, default=1, help="held-out garments and starts")
+    p.add_argument("--max-steps", type=int, default=RolloutConfig().max_steps, help="rollout cut-off")
+    p.add_argument("--edge-length", type=float, default=MeshConfig.edge_length_m, help=edge_help)
     p.set_defaults(func=cmd_experiment)
 
     p = sub.add_parser("sim", help="drop, drag or half-fold a garment in the cloth simulator; write the frames")

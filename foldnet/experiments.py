@@ -15,7 +15,8 @@ from stages.learning.checkpoint import load_policy, read_config
 from stages.learning.config import PRESETS
 from stages.learning.data import load_demonstrations
 from stages.learning.diagnose import open_loop_error
-from stages.learning.evaluate import EvaluationRequest, evaluate_policy
+from stages.garments.mesh import MeshConfig
+from stages.learning.evaluate import EvaluationRequest, RolloutConfig, evaluate_policy
 from stages.learning.train import train_policy
 from stages.texturing.generate import textured_garments
 from storage import ArtifactStore
@@ -23,7 +24,8 @@ from storage import ArtifactStore
 
 def policy_experiment(data: Path, out: Path, template: str = "vest", demos: int = 300, garments: int = 100,
                       preset: str = "cpu", steps: int | None = None, rollouts: int = 50, workers: int = 2,
-                      videos: int = 50, seed: int = 0, eval_seed: int = 1) -> dict:  # fmt: skip
+                      videos: int = 50, seed: int = 0, eval_seed: int = 1, max_steps: int = RolloutConfig().max_steps,
+                      edge_length_m: float = MeshConfig.edge_length_m) -> dict:  # fmt: skip
     """Perfect-mode demonstrations of ``template`` (``demos`` attempts over ``garments`` garments of ``seed``) ->
     a ``preset`` policy -> ``rollouts`` closed-loop rollouts on held-out garments of ``eval_seed``. Work files go
     under ``data`` (re-running finds what is made and resumes training); ``out`` gets ``result.json``, the loss
@@ -31,6 +33,7 @@ def policy_experiment(data: Path, out: Path, template: str = "vest", demos: int 
     store = ArtifactStore(data)
     template_path = DEFAULT_TEMPLATES_DIR / f"{template}.yaml"
     timings = {}
+    meshes = MeshConfig(edge_length_m=edge_length_m)
 
     def timed(name, fn):
         start = time.perf_counter()
@@ -40,7 +43,7 @@ def policy_experiment(data: Path, out: Path, template: str = "vest", demos: int 
 
     dataset = Path(data) / "datasets" / "perfect" / template
     train_folders = timed("garments_s", lambda: garment_folders(store, textured_garments(
-        store, MeshSetRequest(template_path, count=garments, seed=seed), progress=True).garments.rows))  # fmt: skip
+        store, MeshSetRequest(template_path, count=garments, seed=seed, config=meshes), progress=True).garments.rows))  # fmt: skip
     summary = timed("demos_s", lambda: generate_demonstrations(
         dataset, DemoRequest(train_folders, demos, DemoConfig(), seed, workers), store, progress=True))  # fmt: skip
     if validate_dataset(dataset):
@@ -53,9 +56,11 @@ def policy_experiment(data: Path, out: Path, template: str = "vest", demos: int 
     policy = read_config(policy_dir)
     open_loop = open_loop_error(load_policy(policy_dir), load_demonstrations([dataset], chosen.policy.observation))
     held_out = garment_folders(store, textured_garments(
-        store, MeshSetRequest(template_path, count=rollouts, seed=eval_seed), progress=True).garments.rows)  # fmt: skip
+        store, MeshSetRequest(template_path, count=rollouts, seed=eval_seed, config=meshes), progress=True
+    ).garments.rows)  # fmt: skip
     evaluation_dir = Path(data) / "evaluations" / f"{policy_dir.name}-seed{eval_seed}"
-    request = EvaluationRequest(policy_dir, held_out, rollouts, eval_seed, workers, videos)
+    request = EvaluationRequest(policy_dir, held_out, rollouts, eval_seed, workers, videos,
+                                RolloutConfig(max_steps=max_steps))  # fmt: skip
     evaluation = timed("evaluate_s", lambda: evaluate_policy(request, evaluation_dir, progress=True))
     out.mkdir(parents=True, exist_ok=True)
     shutil.copy2(policy_dir / "loss_curve.png", out / "loss_curve.png")

@@ -151,3 +151,15 @@ def test_train_then_evaluate_commands_check_what_the_policy_observes(tmp_path, c
     with pytest.raises(SystemExit, match="observes 4 keypoints .* vests with other keypoints"):
         main(["evaluate", "--policy", str(policy), "--template", "vest", "--count", "1", "--data", str(tmp_path / "d"),
               "--out", str(tmp_path / "eval"), "--edge-length", "0.045"])
+
+
+def test_the_policy_experiment_writes_its_results(tmp_path, capsys):
+    out = tmp_path / "results"
+    assert main(["experiment", "policy", "--data", str(tmp_path / "d"), "--out", str(out), "--demos", "3",
+                 "--garments", "1", "--preset", "tiny", "--steps", "2", "--rollouts", "1", "--workers", "1",
+                 "--videos", "1", "--max-steps", "6", "--edge-length", "0.045"]) == 0  # fmt: skip
+    result = json.loads((out / "result.json").read_text())
+    assert result["training"]["steps"] == 2 and result["evaluation"]["rollouts"] == 1
+    assert result["evaluation"]["rollouts_table"][0]["steps"] <= 6 and "held-out rollouts folded" in capsys.readouterr().out
+    assert (out / "loss_curve.png").is_file() and (out / "evaluation_summary.png").is_file()
+    assert len(list(out.glob("*_rollout_000.png"))) == 1  # the one recorded rollout's strip, named by its outcome

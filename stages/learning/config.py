@@ -78,12 +78,12 @@ PRESETS: dict[str, Preset] = {
                             n_groups=4, train_timesteps=20, inference_steps=4),
         train=TrainConfig(steps=20, batch_size=8, warmup_steps=2, checkpoint_every=10, open_loop_samples=16),
     ),  # fmt: skip
-    # keypoints mode sized for well under an hour on 2 CPU cores: torch's CPU convolutions on such short sequences
-    # are far from peak, so the U-Net is narrow (1.6M parameters; docs/policy-learning.md has what it reaches)
+    # keypoints mode, under an hour on 2 CPU cores: a narrow U-Net (1.6M parameters), trained long enough for its
+    # actions to land within about a centimetre of the expert's (docs/policy-learning.md: what fewer steps reach)
     "cpu": Preset(
         policy=PolicyConfig(down_dims=(32, 64, 128), step_embed_dim=64, observation_feature_dim=128,
                             state_feature_dim=64),
-        train=TrainConfig(steps=6_000, batch_size=64, learning_rate=5e-4, warmup_steps=300, checkpoint_every=1_000),
+        train=TrainConfig(steps=24_000, batch_size=64, learning_rate=5e-4, warmup_steps=300, checkpoint_every=2_000),
     ),  # fmt: skip
     # the paper's image policy, for a GPU
     "paper": Preset(
