@@ -506,8 +506,10 @@ def bench_policy(rollouts: int = 4, workers: int = 2) -> dict:
     finally:
         torch.set_num_threads(threads)
     if torch.cuda.is_available():
-        out["ms_per_chunk_keypoints_cuda"] = _ms_per_chunk(keypoints.cuda(), {k: v.cuda() for k, v in kp_obs.items()}, 20)
-        out["ms_per_chunk_image_cuda"] = _ms_per_chunk(image.cuda(), {k: v.cuda() for k, v in img_obs.items()}, 10)
+        on_gpu = {k: v.cuda() for k, v in kp_obs.items()}
+        out["ms_per_chunk_keypoints_cuda"] = _ms_per_chunk(keypoints.cuda(), on_gpu, 20)
+        on_gpu = {k: v.cuda() for k, v in img_obs.items()}
+        out["ms_per_chunk_image_cuda"] = _ms_per_chunk(image.cuda(), on_gpu, 10)
     with tempfile.TemporaryDirectory() as tmp:
         store = ArtifactStore(Path(tmp) / "store")
         made = textured_garments(store, MeshSetRequest(DEFAULT_TEMPLATES_DIR / "vest.yaml", count=2, seed=1))

@@ -201,9 +201,9 @@ def cmd_train(args: argparse.Namespace) -> int:
     except (FileExistsError, FileNotFoundError, ValueError) as exc:
         raise SystemExit(f"foldnet train: {exc}") from None
     print(f"policy in {result.out}: {result.steps} steps on {result.episodes} episodes ({result.frames} frames), "
-          f"final loss {result.final_loss:.4f}, {result.seconds / 60:.1f} min; training {result.samples_per_second:.0f} "
-          f"samples/s, loader alone {result.loader_samples_per_second:.0f}; loss curve: "
-          f"{result.out / 'loss_curve.png'}")  # fmt: skip
+          f"final loss {result.final_loss:.4f}, {result.seconds / 60:.1f} min; training "
+          f"{result.samples_per_second:.0f} samples/s, loader alone {result.loader_samples_per_second:.0f}; "
+          f"loss curve: {result.out / 'loss_curve.png'}")  # fmt: skip
     return 0
 
 

@@ -42,8 +42,9 @@ def policy_experiment(data: Path, out: Path, template: str = "vest", demos: int 
         return value
 
     dataset = Path(data) / "datasets" / "perfect" / template
-    train_folders = timed("garments_s", lambda: garment_folders(store, textured_garments(
-        store, MeshSetRequest(template_path, count=garments, seed=seed, config=meshes), progress=True).garments.rows))  # fmt: skip
+    training_meshes = MeshSetRequest(template_path, count=garments, seed=seed, config=meshes)
+    train_folders = timed("garments_s", lambda: garment_folders(
+        store, textured_garments(store, training_meshes, progress=True).garments.rows))  # fmt: skip
     summary = timed("demos_s", lambda: generate_demonstrations(
         dataset, DemoRequest(train_folders, demos, DemoConfig(), seed, workers), store, progress=True))  # fmt: skip
     if validate_dataset(dataset):

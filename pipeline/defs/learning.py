@@ -56,8 +56,8 @@ def policies(context: dg.AssetExecutionContext, config: PolicyConfig, store: Sto
     train = preset.train.model_copy(update={"seed": config.seed} | ({"steps": config.steps} if config.steps else {}))
     template = context.partition_key
     category = load_template(templates.path(template)).category
-    request = PolicyRequest(template, Category(category).value, config.preset, preset.model_copy(update={"train": train}),
-                            tuple(config.modes))  # fmt: skip
+    chosen = preset.model_copy(update={"train": train})
+    request = PolicyRequest(template, Category(category).value, config.preset, chosen, tuple(config.modes))
     row = train_policy_artifact(store.store(), request, context.partition_key, context.run.run_id,
                                 progress=sys.stderr.isatty())  # fmt: skip
     metadata = {

@@ -36,8 +36,9 @@ class PolicyConfig(BaseModel):
     @model_validator(mode="after")
     def _check(self) -> PolicyConfig:
         if self.n_action_steps > self.horizon - self.n_obs_steps + 1:
-            raise ValueError(f"n_action_steps {self.n_action_steps}: at most horizon - n_obs_steps + 1 = "
-                             f"{self.horizon - self.n_obs_steps + 1} actions follow the latest observation")  # fmt: skip
+            follow = self.horizon - self.n_obs_steps + 1
+            raise ValueError(f"n_action_steps {self.n_action_steps}: at most horizon - n_obs_steps + 1 = {follow} "
+                             f"actions follow the latest observation")  # fmt: skip
         if self.horizon % 2 ** (len(self.down_dims) - 1):
             raise ValueError(f"horizon {self.horizon} must be divisible by 2^(levels - 1) = "
                              f"{2 ** (len(self.down_dims) - 1)} (the U-Net halves it per level)")  # fmt: skip

@@ -181,7 +181,10 @@ class WindowSampler:
         self.data, self.config = data, config
         t = np.arange(len(data))
         first = t - config.n_obs_steps + 1
-        clamp = lambda idx: np.clip(idx, data.episode_start[:, None], data.episode_end[:, None] - 1)
+
+        def clamp(idx: np.ndarray) -> np.ndarray:  # into each frame's own episode
+            return np.clip(idx, data.episode_start[:, None], data.episode_end[:, None] - 1)
+
         self.obs_index = clamp(first[:, None] + np.arange(config.n_obs_steps))
         self.action_index = clamp(first[:, None] + np.arange(config.horizon))
         self.mask = chunk_mask(data.weight[self.action_index])

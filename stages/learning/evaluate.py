@@ -268,8 +268,9 @@ def check_observes(policy_dir: Path, garments: list[tuple[str, str]]) -> None:
     categories = {load_garment(folder).category for _, folder in garments}
     for category in categories:
         if names is not None and names != environment_state_names(category):
-            raise ValueError(f"{policy_dir} observes {len(names) // 3} keypoints ({names[0].split('.')[0]}, ...); "
-                             f"these garments are {category}s with other keypoints: one policy per template")  # fmt: skip
+            first = names[0].split(".")[0]
+            raise ValueError(f"{policy_dir} observes {len(names) // 3} keypoints ({first}, ...); these garments are "
+                             f"{category}s with other keypoints: one policy per template")  # fmt: skip
 
 
 def _results(tasks: list[RolloutTask], workers: int) -> Iterator[RolloutResult]:
