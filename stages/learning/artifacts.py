@@ -11,6 +11,8 @@ import shutil
 from dataclasses import dataclass
 from pathlib import Path
 
+from pydantic_core import to_jsonable_python
+
 from storage import ArtifactStore, artifact_id, canonical_json, content_hash
 
 from .checkpoint import CONFIG, LOSS_CURVE, POLICY_CODE_VERSION, WEIGHTS, read_config
@@ -90,7 +92,7 @@ def evaluate_policy_artifact(store: ArtifactStore, policy_row: dict, garments: l
     """Evaluate a ``policies`` row on held-out ``garments`` rows; the ``policy_evaluations`` row (parents: the
     policy and the garments)."""
     folders = [(g["id"], str(store.local_path(g["path"]))) for g in garments]
-    params = {"rollouts": rollouts, "videos": videos, "config": canonical_json(_jsonable(config))}
+    params = {"rollouts": rollouts, "videos": videos, "config": canonical_json(to_jsonable_python(config))}
     parents = [policy_row["id"], *sorted(g["id"] for g in garments)]
     eid = artifact_id("policy_evaluation", parents, params, seed, EVALUATION_CODE_VERSION)
     manifest = store.manifest("policy_evaluations")
@@ -114,8 +116,3 @@ def evaluate_policy_artifact(store: ArtifactStore, policy_row: dict, garments: l
     manifest.append([row])
     return row
 
-
-def _jsonable(obj):
-    from pydantic_core import to_jsonable_python
-
-    return to_jsonable_python(obj)

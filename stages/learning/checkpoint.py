@@ -65,12 +65,17 @@ def load_policy(folder: Path | str, ema: bool = True, device: str = "cpu") -> Di
     s = record["stats"]
     stats = PolicyStats(_stats_from(s["action"]), _stats_from(s["state"]), _stats_from(s["environment_state"]))
     policy = DiffusionPolicy(PolicyConfig.model_validate(record["policy"]), stats)
-    tensors = load_file(str(Path(folder) / WEIGHTS))
-    prefix = "ema." if ema else "model."
-    state = {k[len("model."):]: v for k, v in tensors.items() if k.startswith("model.")}
-    state |= {k[len(prefix):]: v for k, v in tensors.items() if k.startswith(prefix)}
-    policy.load_state_dict(state)
+    policy.load_state_dict(saved_state(folder, ema))
     return policy.to(device).eval()
+
+
+def saved_state(folder: Path | str, ema: bool = False) -> dict[str, torch.Tensor]:
+    """The saved state dict: the trained weights, or their EMA (buffers such as the normalisers are shared)."""
+    tensors = load_file(str(Path(folder) / WEIGHTS))
+    state = {k[len("model."):]: v for k, v in tensors.items() if k.startswith("model.")}
+    if ema:
+        state |= {k[len("ema."):]: v for k, v in tensors.items() if k.startswith("ema.")}
+    return state
 
 
 def training_garments(folder: Path | str) -> set[str]:

@@ -20,6 +20,7 @@ from pathlib import Path
 
 import numpy as np
 import torch
+from pydantic_core import to_jsonable_python
 from scipy.stats import binomtest
 from tqdm import tqdm
 
@@ -142,7 +143,8 @@ class _Context:
         self.env = ClothEnv(DEMO_SIM)
         self.policies: dict[str, DiffusionPolicy] = {}
         self.references = ReferenceFolds()
-        self.renderer = None
+        self.robot = None  # for the head camera, built on the first render
+        self.renderers: dict[tuple[int, int], list] = {}  # image size -> [renderer, garment folder it shows]
 
     def policy(self, folder: str) -> DiffusionPolicy:
         if folder not in self.policies:
@@ -154,13 +156,15 @@ class _Context:
         from stages.robot import BimanualIK
         from stages.texturing.export import load_texture
 
-        if self.renderer is None or self.renderer[0] != (garment_dir, size):
-            camera = BimanualIK().robot.head_camera(*size)
-            renderer = Renderer(camera, Scene())
+        if size not in self.renderers:  # one GL renderer per image size and process, as demonstrations keep
+            self.robot = self.robot or BimanualIK().robot
+            self.renderers[size] = [Renderer(self.robot.head_camera(*size), Scene()), None]
+        renderer, shown = self.renderers[size]
+        if shown != garment_dir:
             renderer.set_garment(garment, load_texture(garment_dir))
-            self.renderer = ((garment_dir, size), renderer)
+            self.renderers[size][1] = garment_dir
         poses = [GripperPose(tuple(obs.grippers[g].position), obs.grippers[g].closed) for g in GRIPPERS]
-        return self.renderer[1].render(obs.vertices.astype(np.float32), poses, depth=False, mask=False).rgb
+        return renderer.render(obs.vertices.astype(np.float32), poses, depth=False, mask=False).rgb
 
 
 _CONTEXT: _Context | None = None
@@ -336,14 +340,8 @@ def json_summary(summary: EvaluationSummary, request: EvaluationRequest) -> str:
         "garments": len(request.garments), "ended": ended, "seconds": summary.seconds,
         "rollouts_per_hour": summary.rollouts_per_hour,
         "failed_grasps": sum(r["failed_grasps"] for r in summary.rows),
-        "config": _jsonable(request.config),
+        "config": to_jsonable_python(request.config),
     }, indent=1)  # fmt: skip
-
-
-def _jsonable(obj):
-    from pydantic_core import to_jsonable_python
-
-    return to_jsonable_python(obj)
 
 
 def write_strip(frames: np.ndarray, path: Path, count: int = 8) -> None:

@@ -15,7 +15,7 @@ from tqdm import tqdm
 
 from storage.atomic import atomic_path
 
-from .checkpoint import LOSS_CURVE, TRAINING_STATE, read_config, save_checkpoint
+from .checkpoint import LOSS_CURVE, TRAINING_STATE, read_config, save_checkpoint, saved_state
 from .config import PolicyConfig, TrainConfig
 from .data import Demonstrations, WindowSampler, load_demonstrations
 from .diagnose import open_loop_error
@@ -140,10 +140,7 @@ def _restore(out, policy, optimizer, schedule, ema, data: Demonstrations, policy
                          f"({[d['root'] for d in saved['datasets']]})")  # fmt: skip
     if saved["policy"] != policy_config.model_dump(mode="json"):
         raise ValueError(f"{out}: --resume with another policy config than the run was started with")
-    from safetensors.torch import load_file
-
-    tensors = load_file(str(out / "model.safetensors"))
-    policy.load_state_dict({k[len("model."):]: v for k, v in tensors.items() if k.startswith("model.")})
+    policy.load_state_dict(saved_state(out))
     state = torch.load(out / TRAINING_STATE, map_location="cpu", weights_only=False)
     optimizer.load_state_dict(state["optimizer"])
     schedule.load_state_dict(state["schedule"])
