@@ -1,15 +1,16 @@
 #!/bin/sh
 # System libraries FoldNet needs beyond pip: headless OpenGL for the renderer (EGL + Mesa's llvmpipe, which the
-# NVIDIA driver replaces when present). Called by the README's setup commands; safe to run again.
+# NVIDIA driver replaces when present) and libusb, without which `import open3d` fails (the mesh checks).
+# Called by the README's setup commands; safe to run again.
 set -e
-PACKAGES="libegl1 libgl1-mesa-dri"
+PACKAGES="libegl1 libgl1-mesa-dri libusb-1.0-0"
 missing=""
 for p in $PACKAGES; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"
 done
 [ -z "$missing" ] && exit 0
 if ! command -v apt-get >/dev/null 2>&1; then
-    echo "install-system-packages: no apt-get here; install headless EGL + Mesa yourself (Debian names:$missing)" >&2
+    echo "install-system-packages: no apt-get here; install EGL, Mesa and libusb yourself (Debian names:$missing)" >&2
     exit 0
 fi
 SUDO=""
