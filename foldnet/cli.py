@@ -177,7 +177,7 @@ def cmd_demos(args: argparse.Namespace) -> int:
     meshes = MeshSetRequest(_template_path(args.template), count=args.garments, seed=args.seed, config=mesh_config)
     garments = garment_folders(store, textured_garments(store, meshes, progress=True).garments.rows)
     config = DemoConfig(mode=args.mode, strategy=args.strategy, width_px=width, height_px=height)
-    request = DemoRequest(garments, args.count, config, args.seed, args.workers)
+    request = DemoRequest(garments, args.count, config, args.seed, args.workers, args.keep)
     summary = generate_demonstrations(Path(args.out), request, store, progress=True)
     problems = validate_dataset(Path(args.out))
     print(f"{summary.kept}/{summary.attempted} episodes kept ({summary.success_rate:.0%} success, "
@@ -351,6 +351,7 @@ def build_parser() -> argparse.ArgumentParser:
     _data_flag(p)
     p.add_argument("--template", required=True, help="template name (e.g. tshirt_short) or a .yaml path")
     p.add_argument("--count", type=int, default=4, help="episodes to attempt (only successes are kept)")
+    p.add_argument("--keep", type=int, help="stop once the dataset holds this many episodes")
     p.add_argument("--mode", choices=["perfect", "noised"], default="perfect")
     p.add_argument("--strategy", help="folding strategy (default: the category's; tshirt_lr is T-Shirt-2)")
     p.add_argument("--seed", type=int, default=0)

@@ -9,12 +9,9 @@ Each worker process keeps one simulator, renderer and IK solver (Taichi and GL c
 
 from __future__ import annotations
 
-import multiprocessing
 import time
-from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Iterator
 
 import numpy as np
 from pydantic_core import to_jsonable_python
@@ -22,7 +19,7 @@ from tqdm import tqdm
 
 from stages.datasets import DatasetError, EpisodeFormat, EpisodeInfo, LeRobotWriter, PreparedEpisode
 from stages.garments.io import load_garment
-from stages.rendering import GripperPose, Renderer, Scene, rasterize_in_calling_thread
+from stages.rendering import GripperPose, Renderer, Scene
 from stages.robot import JOINT_NAMES, BimanualIK
 from stages.simulation.action import ACTION_DIM, AXIS_NAMES, GRIPPERS, STATE_DIM, parse_action
 from stages.simulation.env import ResetOptions
@@ -33,6 +30,7 @@ from .episode import DEMO_SIM, EpisodeConfig, Mode, ReferenceFolds, fold_score, 
 from .expert import NoiseConfig
 from .metric import FoldMetricConfig
 from .observation import ENVIRONMENT_STATE_KEY, environment_state_feature
+from .pool import fan_out
 
 # part of every episode id: bumped when the same settings simulate differently or episodes gain a column (2: collision
 # searches that estimate travel from the velocity; 3: a resting garment sleeps; both 2026-12-18; 4: the garment's
@@ -184,6 +182,13 @@ class DemoRequest:
     config: DemoConfig = field(default_factory=DemoConfig)
     seed: int = 0
     workers: int = 1
+    #: stop once the dataset holds this many episodes (the attempts not yet judged are not run; a later request
+    #: with a higher ``keep`` takes them up): datasets of equal size across modes whose success rates differ
+    keep: int | None = None
+
+    def __post_init__(self) -> None:
+        if self.keep is not None and self.keep < 1:
+            raise ValueError(f"keep: {self.keep} must be at least 1 (or None: keep every success)")
 
 
 def garment_folders(store: ArtifactStore, rows: list[dict]) -> list[tuple[str, str]]:
@@ -283,16 +288,6 @@ def recipe(config: DemoConfig) -> dict:
     return to_jsonable_python({"demo": config, "episode": config.episode_config(), "sim": DEMO_SIM})
 
 
-def _outcomes(tasks: list[EpisodeTask], workers: int) -> Iterator[EpisodeOutcome]:
-    if workers <= 1:
-        yield from map(demo_worker, tasks)
-        return
-    spawn = multiprocessing.get_context("spawn")  # never fork a process that may hold Taichi or GL state
-    # each worker renders in its own thread: the workers, not llvmpipe's threads, fill the cores
-    with ProcessPoolExecutor(workers, mp_context=spawn, initializer=rasterize_in_calling_thread) as pool:
-        yield from pool.map(demo_worker, tasks)
-
-
 def generate_demonstrations(
     root: Path, request: DemoRequest, store: ArtifactStore | None = None, progress: bool = False,
     partition: str | None = None, run_id: str | None = None,
@@ -309,6 +304,9 @@ def generate_demonstrations(
         done = store.manifest("demonstrations").ids() | set(store.manifest("failures").read(
             {"stage": DEMOS_STAGE}).column("item_id").to_pylist())  # fmt: skip
     tasks, ids = [], {}
+    if request.keep is not None and writer.total_episodes >= request.keep:
+        writer.close()
+        return DemoSummary(0, 0, 0.0, [], 0, 0, 0.0, [])
     for i in range(request.episodes):
         gid, folder = request.garments[i % len(request.garments)]
         seed = episode_seed(request.seed, i)
@@ -318,8 +316,9 @@ def generate_demonstrations(
             ids[(gid, seed)] = aid
     start, kept, records = time.perf_counter(), 0, []
     bar = tqdm(total=len(tasks), desc=f"demos ({cfg.mode})", unit="ep", disable=not progress)
+    outcomes = fan_out(demo_worker, tasks, request.workers)
     try:
-        for n, outcome in enumerate(_outcomes(tasks, request.workers), start=1):
+        for n, outcome in enumerate(outcomes, start=1):
             aid = ids[(outcome.task.garment_id, outcome.task.seed)]
             if outcome.prepared is not None:
                 info = writer.add_prepared(outcome.prepared)
@@ -339,7 +338,10 @@ def generate_demonstrations(
             elapsed = time.perf_counter() - start
             bar.set_postfix(ep_per_s=f"{n / elapsed:.2f}", success=f"{kept / n:.0%}")
             bar.update()
+            if request.keep is not None and writer.total_episodes >= request.keep:
+                break
     finally:
+        outcomes.close()  # leaving early (keep reached, or an error) cancels the attempts not started
         bar.close()
         writer.close()
     return DemoSummary(

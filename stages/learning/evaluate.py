@@ -10,11 +10,8 @@ close, and the monitor judges whether that keypoint came along.
 
 from __future__ import annotations
 
-import multiprocessing
 import time
 from collections import deque
-from collections.abc import Iterator
-from concurrent.futures import ProcessPoolExecutor
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
@@ -30,6 +27,7 @@ from stages.folding.metric import FoldMetricConfig, aligned_distance
 from stages.folding.monitor import GraspMonitor, MonitorConfig
 from stages.folding.observation import environment_state
 from stages.folding.plans import PARK_M, strategy_for
+from stages.folding.pool import fan_out
 from stages.garments.io import load_garment
 from stages.garments.keypoints import DETECTOR_CHANNELS, Category
 from stages.simulation.action import GRIPPERS, make_action, parse_action, state_of
@@ -261,7 +259,7 @@ def check_held_out(policy_dir: Path, garments: list[tuple[str, str]]) -> None:
     seen = training_garments(policy_dir) & {g for g, _ in garments}
     if seen:
         raise ValueError(f"{len(seen)} of the evaluation garments were in {policy_dir}'s training datasets "
-                         f"(e.g. {sorted(seen)[0]}): evaluate on held-out garments (another --seed)")  # fmt: skip
+                         f"(e.g. {min(seen)}): evaluate on held-out garments (another --seed)")  # fmt: skip
 
 
 def check_observes(policy_dir: Path, garments: list[tuple[str, str]]) -> None:
@@ -275,17 +273,6 @@ def check_observes(policy_dir: Path, garments: list[tuple[str, str]]) -> None:
             first = names[0].split(".")[0]
             raise ValueError(f"{policy_dir} observes {len(names) // 3} keypoints ({first}, ...); these garments are "
                              f"{category}s with other keypoints: one policy per template")  # fmt: skip
-
-
-def _results(tasks: list[RolloutTask], workers: int) -> Iterator[RolloutResult]:
-    if workers <= 1:
-        yield from map(rollout_worker, tasks)
-        return
-    from stages.rendering import rasterize_in_calling_thread
-
-    spawn = multiprocessing.get_context("spawn")  # never fork a process that may hold Taichi, GL or torch state
-    with ProcessPoolExecutor(workers, mp_context=spawn, initializer=rasterize_in_calling_thread) as pool:
-        yield from pool.map(rollout_worker, tasks)
 
 
 def evaluate_policy(request: EvaluationRequest, out: Path, progress: bool = False) -> EvaluationSummary:
@@ -309,7 +296,7 @@ def evaluate_policy(request: EvaluationRequest, out: Path, progress: bool = Fals
     start, rows, successes = time.perf_counter(), [], 0
     bar = tqdm(total=len(tasks), desc="evaluate", unit="rollout", disable=not progress)
     try:
-        for i, result in enumerate(_results(tasks, request.workers)):
+        for i, result in enumerate(fan_out(rollout_worker, tasks, request.workers)):
             row = {k: v for k, v in asdict(result).items() if k != "frames"} | {"rollout": i}
             if result.frames is not None:
                 path = out / "videos" / f"rollout_{i:03d}.mp4"

@@ -76,6 +76,20 @@ def test_spawned_workers_write_the_same_kind_of_dataset(store_and_garments, tmp_
     assert summary.attempted == summary.kept == 2 and validate_dataset(root) == []
 
 
+def test_keep_stops_at_that_many_episodes_and_a_larger_keep_continues(store_and_garments, tmp_path):
+    """Equal-sized datasets across modes: attempts after the ``keep``-th success are not run (nor recorded)."""
+    store, garments = store_and_garments
+    root = tmp_path / "kept"
+    first = generate_demonstrations(root, DemoRequest(garments, 6, SMALL, seed=2, workers=2, keep=1), store)
+    assert first.kept == 1 and first.attempted < 6
+    assert len(store.manifest("demonstrations").read({"dataset_root": str(root.resolve())})) == 1
+    assert generate_demonstrations(root, DemoRequest(garments, 6, SMALL, seed=2, keep=1), store).attempted == 0
+    more = generate_demonstrations(root, DemoRequest(garments, 6, SMALL, seed=2, keep=2), store)
+    assert more.kept == 1 and validate_dataset(root) == []
+    with pytest.raises(ValueError, match="keep"):
+        DemoRequest(garments, 1, keep=0)
+
+
 def test_a_dataset_of_an_older_foldnet_is_refused_with_a_clear_error(store_and_garments, tmp_path):
     """A demos-3 dataset (no environment state) is not appended to: the error names its info.json and the feature."""
     store, garments = store_and_garments
