@@ -231,6 +231,7 @@ class PreparedEpisode:
     video_shapes: dict[str, tuple[int, int, int]]
     stats: dict[str, dict[str, np.ndarray]]
     video_codec: str
+    metadata: dict[str, Any] = field(default_factory=dict)  # extra keys of its meta/episodes.jsonl line
 
     def discard(self) -> None:
         """Delete the staged video files (when the episode is not going to be added)."""
@@ -251,8 +252,13 @@ class EpisodeFormat:
     gop: int = 2
     staging_dir: Path | None = None  # where videos are encoded; best on the dataset's filesystem
 
-    def prepare(self, frames: Mapping[str, Any], videos: Mapping[str, np.ndarray], task: str) -> PreparedEpisode:
-        """Check every column and video against the features, encode the videos, compute the statistics."""
+    def prepare(self, frames: Mapping[str, Any], videos: Mapping[str, np.ndarray], task: str,
+                metadata: Mapping[str, Any] | None = None) -> PreparedEpisode:  # fmt: skip
+        """Check every column and video against the features, encode the videos, compute the statistics.
+        ``metadata``: JSON-able keys added to the episode's line in ``meta/episodes.jsonl`` (e.g. a DAgger round)."""
+        reserved = {"episode_index", "tasks", "length"} & set(metadata or {})
+        if reserved:
+            raise DatasetError(f"episode metadata may not set {sorted(reserved)} (meta/episodes.jsonl's own keys)")
         if not isinstance(task, str) or not task:
             raise DatasetError(f"task must be a non-empty string, got {task!r}")
         vkeys = video_keys(self.features)
@@ -279,7 +285,7 @@ class EpisodeFormat:
             except BaseException:
                 shutil.rmtree(folder, ignore_errors=True)
                 raise
-        return PreparedEpisode(task, length, columns, staged, shapes, stats, self.video_codec)
+        return PreparedEpisode(task, length, columns, staged, shapes, stats, self.video_codec, dict(metadata or {}))
 
 
 def _check_video_shape(key: str, shape: Iterable[int], declared: list[int] | None) -> None:
@@ -411,10 +417,12 @@ class LeRobotWriter:
     def tasks(self) -> list[str]:
         return list(self._state.tasks)
 
-    def add_episode(self, frames: Mapping[str, Any], videos: Mapping[str, np.ndarray], task: str) -> EpisodeInfo:
+    def add_episode(self, frames: Mapping[str, Any], videos: Mapping[str, np.ndarray], task: str,
+                    metadata: Mapping[str, Any] | None = None) -> EpisodeInfo:  # fmt: skip
         """Check, encode and commit one episode: ``frames`` maps every non-video feature to its (T, ...) column
-        (a string feature may be one string), ``videos`` every video feature to (T, H, W, 3) uint8 RGB."""
-        return self.add_prepared(self.format.prepare(frames, videos, task))
+        (a string feature may be one string), ``videos`` every video feature to (T, H, W, 3) uint8 RGB;
+        ``metadata``: extra keys of its ``meta/episodes.jsonl`` line."""
+        return self.add_prepared(self.format.prepare(frames, videos, task, metadata))
 
     def add_prepared(self, episode: PreparedEpisode) -> EpisodeInfo:
         """Commit an episode made by ``format.prepare`` (perhaps in another process); its staged videos are moved."""
@@ -485,7 +493,8 @@ class LeRobotWriter:
         episode.discard()  # the staging folder
         if len(tasks) > len(state.tasks):
             self._append_line("tasks.jsonl", {"task_index": task_index, "task": episode.task})
-        self._append_line("episodes.jsonl", {"episode_index": e, "tasks": [episode.task], "length": n})
+        self._append_line("episodes.jsonl", {"episode_index": e, "tasks": [episode.task], "length": n}
+                          | episode.metadata)
         self._append_line("episodes_stats.jsonl", {"episode_index": e, "stats": _stats_json(stats)})
         self._write_atomic(self.root / "meta" / "info.json", json.dumps(info, indent=4).encode())  # the commit
         self.features = features

@@ -155,6 +155,17 @@ def test_chunks_and_a_dataset_without_videos(tmp_path):
     assert validate_dataset(tmp_path) == []
 
 
+def test_episode_metadata_lands_in_episodes_jsonl_and_may_not_shadow_its_keys(tmp_path):
+    features = {"action": {"dtype": "float32", "shape": [2]}}
+    with LeRobotWriter(tmp_path, 5, features, "r") as writer:
+        writer.add_episode({"action": np.zeros((3, 2), np.float32)}, {}, "t", {"dagger_round": 2})
+        with pytest.raises(DatasetError, match="length"):
+            writer.add_episode({"action": np.zeros((3, 2), np.float32)}, {}, "t", {"length": 9})
+    lines = (tmp_path / "meta/episodes.jsonl").read_text().splitlines()
+    assert [json.loads(line) for line in lines] == [{"episode_index": 0, "tasks": ["t"], "length": 3, "dagger_round": 2}]
+    assert validate_dataset(tmp_path) == []
+
+
 @pytest.mark.skipif("av1" not in available_codecs(), reason="PyAV built without libsvtav1")
 def test_av1_videos(tmp_path):
     features = {"action": {"dtype": "float32", "shape": [2]}, HEAD: {"dtype": "video", "shape": [64, 64, 3]}}
