@@ -64,6 +64,7 @@ MESHES_SCHEMA: pa.Schema = _manifest_schema(
     pa.field("edge_length_max_m", pa.float64()),
     pa.field("edge_length_std_m", pa.float64()),
     pa.field("max_keypoint_error_m", pa.float64()),
+    pa.field("self_intersecting_pairs", pa.int32()),  # open3d's count on the welded mesh; null in older rows
     pa.field("valid", pa.bool_()),
     pa.field("problems", pa.string()),  # empty string when valid
 )

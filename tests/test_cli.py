@@ -20,7 +20,7 @@ def test_meshes_command_writes_one_folder_per_garment(tmp_path, capsys):
     folders = sorted(tmp_path.iterdir())
     assert [f.name for f in folders] == ["vest_0000", "vest_0001"]
     for folder in folders:
-        assert {p.name for p in folder.iterdir()} == {"mesh.obj", "mesh.npz", "garment.json", "preview.png"}
+        assert {p.name for p in folder.iterdir()} == {"mesh.obj", "sim.obj", "mesh.npz", "garment.json", "preview.png"}
         assert json.loads((folder / "garment.json").read_text())["metrics"]["valid"] is True
     assert "2 garments of vest" in capsys.readouterr().out
 

@@ -1,8 +1,11 @@
-"""Garment folders on disk: ``mesh.obj`` for other tools, ``mesh.npz`` (exact arrays) and ``garment.json``.
+"""Garment folders on disk: ``mesh.obj`` (textured) and ``sim.obj`` (welded) for other tools, ``mesh.npz`` (exact
+arrays) and ``garment.json``.
 
-The OBJ keeps the welded vertices of the simulation mesh and gives each face corner its own texture
-coordinate (``f v/vt``), which a per-vertex-UV exporter could only express by splitting the seams; trimesh,
-Blender and MuJoCo read it. Our own stages load the npz + json pair, which round-trips exactly.
+``mesh.obj`` keeps the welded vertices and gives each face corner its own texture coordinate (``f v/vt``), but
+loaders that want one uv per vertex (trimesh, open3d, MuJoCo through them) split every seam vertex into a front
+and a back copy there, so the layers come apart. ``sim.obj`` is the mesh to simulate: positions and faces only,
+one vertex per simulation vertex in the npz's order, so every loader sees the seams closed and the openings as
+the only open edges. Our own stages load the npz + json pair, which round-trips exactly.
 """
 
 from __future__ import annotations
@@ -16,6 +19,7 @@ import numpy as np
 from .mesh import GarmentMesh
 
 MESH_OBJ, MESH_ARRAYS, GARMENT_JSON, PREVIEW_PNG = "mesh.obj", "mesh.npz", "garment.json", "preview.png"
+SIM_OBJ = "sim.obj"
 FORMAT_VERSION = 1
 _ARRAYS = (
     "vertices", "faces", "face_layer", "face_part", "vertex_layer", "vertex_part",
@@ -36,12 +40,23 @@ def obj_text(mesh: GarmentMesh) -> str:
     return buf.getvalue()
 
 
+def sim_obj_text(mesh: GarmentMesh) -> str:
+    """Wavefront OBJ of the welded simulation mesh: ``v`` and ``f`` lines only (no uv, no groups), so no loader
+    has a reason to split or reorder a vertex."""
+    buf = io.StringIO()
+    buf.write(f"# FoldNet simulation mesh: template {mesh.template}, {len(mesh.vertices)} welded vertices\n")
+    np.savetxt(buf, mesh.vertices, fmt="v %.6f %.6f %.6f")
+    np.savetxt(buf, mesh.faces + 1, fmt="f %d %d %d")
+    return buf.getvalue()
+
+
 def write_garment(mesh: GarmentMesh, folder: Path, metrics: dict | None = None, obj: bool = True) -> None:
-    """Write the three files of a garment into ``folder`` (which must exist); ``obj=False`` skips the OBJ (for
-    artifacts that carry another mesh format)."""
+    """Write the files of a garment into ``folder`` (which must exist); ``obj=False`` skips the textured OBJ (for
+    artifacts that carry another textured format). The welded ``sim.obj`` is always written."""
     folder = Path(folder)
     if obj:
         (folder / MESH_OBJ).write_text(obj_text(mesh))
+    (folder / SIM_OBJ).write_text(sim_obj_text(mesh))
     np.savez_compressed(folder / MESH_ARRAYS, **{k: getattr(mesh, k) for k in _ARRAYS})
     meta = {
         "format_version": FORMAT_VERSION,

@@ -19,7 +19,7 @@ from .template import BODY_PART, LAYERS, GarmentTemplate, sample_edge
 
 FRONT, BACK, SEAM = 1, -1, 0  # values of vertex_layer (face_layer uses FRONT and BACK)
 # Bump when synthesis output changes for the same inputs: it is part of every mesh id and the Dagster code version.
-MESH_CODE_VERSION = "meshes-1"
+MESH_CODE_VERSION = "meshes-2"  # 2: a garment folder holds the welded sim.obj; open3d counts self-intersections
 
 
 class MeshSynthesisError(ValueError):

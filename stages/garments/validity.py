@@ -5,6 +5,11 @@ cannot cross itself if no triangle is inverted in xy), the front lies in z >= 0 
 only sewn seam vertices sit at z = 0. Two layers can then only meet in the plane z = 0, where each triangle
 contributes just its seam vertices and the edges between them. So the layers meet only along the seams iff
 no triangle has three seam vertices and every edge between two seam vertices is a seam segment.
+
+Where open3d has the check (edge- and vertex-manifold, the open edges, self-intersecting triangles), open3d
+makes it, on the welded mesh (the arrays ``sim.obj`` stores): an independent second opinion on what the construction
+above already implies. Ours remain where open3d has nothing: orientation, layers meeting only at seams, angles,
+keypoints. The self-intersecting pair count is the paper's own mesh check and goes into the manifest.
 """
 
 from __future__ import annotations
@@ -14,6 +19,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .mesh import BACK, FRONT, SEAM, GarmentMesh
+from .open3d_checks import open3d_mesh, open3d_report
 
 MIN_VALID_ANGLE_DEG = 10.0  # smallest 3D triangle angle we accept (the xy triangulation itself is >= 28 deg)
 MAX_KEYPOINT_ERROR_M = 1e-9
@@ -32,6 +38,7 @@ class MeshValidity:
     edge_length_max_m: float
     edge_length_std_m: float
     max_keypoint_error_m: float
+    self_intersecting_pairs: int  # open3d's triangle pairs that intersect and share no vertex
     problems: tuple[str, ...]
 
     @property
@@ -69,15 +76,18 @@ def check_mesh(mesh: GarmentMesh) -> MeshValidity:
     if (inverted := int((signed_xy * expected_sign <= 0).sum())) > 0:
         problems.append(f"{inverted} inverted triangles")
 
-    # Edge-manifold: each edge in at most two faces; the border is exactly the openings.
-    all_edges = np.vstack([f[:, [0, 1]], f[:, [1, 2]], f[:, [2, 0]]])
-    keys, counts = np.unique(_edge_keys(all_edges, n), return_counts=True)
-    if (over := int((counts > 2).sum())) > 0:
-        problems.append(f"{over} non-manifold edges")
-    border = set(keys[counts == 1].tolist())
+    # open3d: manifold edges and vertices, the border is exactly the openings, no triangle pierces another.
+    report = open3d_report(open3d_mesh(v, f))
+    if not report.edge_manifold:
+        problems.append("non-manifold edges (open3d)")
+    if not report.vertex_manifold:
+        problems.append("non-manifold vertices (open3d)")
+    border = set(_edge_keys(report.open_edges, n).tolist())
     openings = set(_edge_keys(mesh.open_edges, n).tolist())
     if border != openings:
         problems.append(f"border differs from the openings ({len(border ^ openings)} edges)")
+    if (crossing := len(report.self_intersecting_pairs)) > 0:
+        problems.append(f"{crossing} self-intersecting triangle pairs (open3d)")
 
     # The two layers touch only along seams (see the module docstring).
     layer = mesh.vertex_layer
@@ -87,6 +97,7 @@ def check_mesh(mesh: GarmentMesh) -> MeshValidity:
     if (z[layer == SEAM] != 0).any():
         problems.append("a seam vertex is off z = 0")
     seam_vertex = layer == SEAM
+    keys = np.unique(_edge_keys(np.vstack([f[:, [0, 1]], f[:, [1, 2]], f[:, [2, 0]]]), n))
     if (flat := int(seam_vertex[f].all(axis=1).sum())) > 0:
         problems.append(f"{flat} triangles with three seam vertices")
     both_seam = keys[seam_vertex[keys // n] & seam_vertex[keys % n]]
@@ -126,5 +137,6 @@ def check_mesh(mesh: GarmentMesh) -> MeshValidity:
         edge_length_max_m=float(lengths.max()),
         edge_length_std_m=float(lengths.std()),
         max_keypoint_error_m=max_error,
+        self_intersecting_pairs=crossing,
         problems=tuple(problems),
     )

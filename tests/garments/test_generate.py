@@ -25,7 +25,9 @@ def test_mesh_set_is_recorded_with_provenance(store):
         assert row["seed"] == garment_seed(4, index)
         assert row["partition"] == "vest" and row["run_id"] == "r1" and row["valid"]
         assert row["code_version"] and len(row["content_hash"]) == 64 and row["size_bytes"] > 0
-        assert {p.name for p in Path(row["path"]).iterdir()} == {"mesh.obj", "mesh.npz", "garment.json", "preview.png"}
+        files = {p.name for p in Path(row["path"]).iterdir()}
+        assert files == {"mesh.obj", "sim.obj", "mesh.npz", "garment.json", "preview.png"}
+        assert row["self_intersecting_pairs"] == 0
     assert result.grid_png.startswith(b"\x89PNG")
     # the template is snapshotted, so lineage survives later edits of the file
     assert (Path(result.template_row["path"]) / "template.yaml").read_bytes() == VEST.read_bytes()

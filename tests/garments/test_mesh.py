@@ -5,12 +5,13 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from stages.garments import DEFAULT_TEMPLATES_DIR
-from stages.garments.io import MESH_OBJ, load_garment, write_garment
+from stages.garments.io import MESH_OBJ, SIM_OBJ, load_garment, write_garment
 from stages.garments.mesh import BACK, FRONT, SEAM, MeshConfig, synthesize_mesh
 from stages.garments.preview import preview_grid, render_preview
 from stages.garments.template import load_template
 from stages.garments.validity import check_mesh
 from tests.conftest import TEMPLATE_NAMES
+from tests.welded_mesh import assert_loads_welded
 
 TEMPLATES = {n: load_template(DEFAULT_TEMPLATES_DIR / f"{n}.yaml") for n in TEMPLATE_NAMES}
 
@@ -25,6 +26,7 @@ def test_random_garments_are_valid_at_simulation_scale(name, seed):
     assert 1500 <= validity.n_vertices <= 4500
     assert validity.max_keypoint_error_m <= 1e-9
     assert validity.min_angle_deg >= 10.0
+    assert validity.self_intersecting_pairs == 0
 
 
 @pytest.mark.parametrize("name", TEMPLATE_NAMES)
@@ -119,6 +121,13 @@ def test_validity_detects_broken_meshes():
     lifted[np.flatnonzero(mesh.vertex_layer == BACK)[0], 2] = 0.01
     assert any("crosses" in p for p in _broken(mesh, vertices=lifted).problems)
 
+    inner = np.flatnonzero(mesh.vertex_layer == BACK)
+    pierced = mesh.vertices.copy()
+    pierced[inner[len(inner) // 2], 2] = 0.2  # a spike of the back layer through the front one
+    broken = _broken(mesh, vertices=pierced)
+    assert broken.self_intersecting_pairs > 0
+    assert any("self-intersecting triangle pairs (open3d)" in p for p in broken.problems)
+
     moved = mesh.vertices.copy()
     moved[mesh.keypoint_vertices["neck_front"][0], 0] += 0.001
     assert any("keypoint" in p for p in _broken(mesh, vertices=moved).problems)
@@ -141,6 +150,13 @@ def test_files_round_trip_and_load_in_trimesh(tmp_path):
     assert len(other.faces) == len(mesh.faces)
     assert other.visual.kind == "texture" and other.visual.uv.shape[1] == 2
     assert np.allclose(other.bounds, [mesh.vertices.min(axis=0), mesh.vertices.max(axis=0)], atol=1e-6)
+
+
+@pytest.mark.parametrize("name", TEMPLATE_NAMES)
+def test_welded_sim_obj_keeps_the_layers_sewn_in_trimesh_and_open3d(tmp_path, name):
+    mesh = synthesize_mesh(TEMPLATES[name], 3)
+    write_garment(mesh, tmp_path)
+    assert_loads_welded(tmp_path / SIM_OBJ, mesh)
 
 
 def test_preview_and_grid_show_the_garment():

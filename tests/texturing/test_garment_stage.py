@@ -8,7 +8,7 @@ import trimesh
 
 from stages.garments import DEFAULT_TEMPLATES_DIR
 from stages.garments.generate import MeshSetRequest, generate_meshes
-from stages.garments.io import load_garment
+from stages.garments.io import SIM_OBJ, load_garment
 from stages.garments.mesh import MeshConfig
 from stages.texturing.combine import Providers, TexturingConfig
 from stages.texturing.describe import GrammarDescriber
@@ -18,6 +18,7 @@ from stages.texturing.judge import HeuristicJudge, NoFilterJudge
 from stages.texturing.paint import ProceduralPainter
 from stages.texturing.types import ProviderError
 from storage import ArtifactStore, lineage
+from tests.welded_mesh import assert_loads_welded
 
 COARSE = MeshConfig(edge_length_m=0.045)
 SMALL = TexturingConfig(candidates=3, atlas_px=128, view_width_px=96, view_height_px=72)
@@ -79,6 +80,7 @@ def test_candidates_scores_choice_and_garment_files(meshes):
     mesh = load_garment(folder)  # the sidecar: welded simulation mesh + keypoints
     corners = np.load(folder / GLB_CORNERS)["corner_vertex"]
     np.testing.assert_allclose(glb.vertices, mesh.vertices[corners], atol=1e-6)
+    assert_loads_welded(folder / SIM_OBJ, mesh)  # the GLB splits the seams; the mesh to simulate beside it does not
     assert set(mesh.keypoint_vertices) and json.loads((folder / "texture.json").read_text())["scores"] == row["scores"]
     ancestry = [node["kind"] for node in lineage(store, row["id"]).ancestors]
     assert ancestry[0] == "candidates" and {"mesh", "template"} <= set(ancestry)
