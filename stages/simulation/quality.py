@@ -1,9 +1,15 @@
-"""Physical-quality measures of a cloth state: stretch against rest lengths, and surface crossings."""
+"""Physical-quality measures of a cloth state: stretch against rest lengths, and surface crossings.
+
+Interpenetration is measured twice, independently: our edge-face crossings (an exact segment-triangle test on
+k-d tree candidates) and open3d's self-intersecting triangle pairs (its triangle-triangle test over all pairs).
+"""
 
 from __future__ import annotations
 
 import numpy as np
 from scipy.spatial import cKDTree
+
+from stages.garments.open3d_checks import open3d_mesh, self_intersecting_pairs
 
 from .topology import ClothTopology
 
@@ -13,6 +19,28 @@ def stretch_ratios(positions: np.ndarray, topology: ClothTopology) -> np.ndarray
     pairs = topology.constraint_pairs[~topology.constraint_is_bend]
     rest = topology.constraint_rest_m[~topology.constraint_is_bend]
     return np.linalg.norm(positions[pairs[:, 0]] - positions[pairs[:, 1]], axis=1) / rest
+
+
+def _rest_neighbours(topology: ClothTopology, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Per row, whether any vertex of ``a[i]`` lies in the rest-pose neighbourhood (two rings) of any vertex of
+    ``b[i]``: such pairs touch at a seam by design and are not counted as crossings."""
+    n = len(topology.ring_starts) - 1
+    rows = np.repeat(np.arange(n, dtype=np.int64), np.diff(topology.ring_starts))
+    near = np.sort(rows * n + topology.ring_ids)
+    codes = a[:, :, None].astype(np.int64) * n + b[:, None, :]
+    return np.isin(codes, near).reshape(len(a), -1).any(axis=1)
+
+
+def triangle_intersections(
+    positions: np.ndarray, faces: np.ndarray, topology: ClothTopology | None = None
+) -> np.ndarray:
+    """(k, 2) face ids of the triangle pairs that intersect, by open3d (pairs sharing a vertex are skipped);
+    with ``topology``, as :func:`edge_face_crossings`, pairs within each other's rest-pose neighbourhood too."""
+    faces = np.asarray(faces, dtype=np.int64)
+    pairs = self_intersecting_pairs(open3d_mesh(positions, faces))
+    if topology is not None and len(pairs):
+        pairs = pairs[~_rest_neighbours(topology, faces[pairs[:, 0]], faces[pairs[:, 1]])]
+    return pairs
 
 
 def count_edge_face_crossings(positions: np.ndarray, faces: np.ndarray, topology: ClothTopology | None = None) -> int:
@@ -40,13 +68,7 @@ def edge_face_crossings(
     shares = (faces[f_idx] == edges[e_idx, 0:1]).any(axis=1) | (faces[f_idx] == edges[e_idx, 1:2]).any(axis=1)
     keep = ~shares
     if topology is not None:
-        n = len(positions)
-        rows = np.repeat(np.arange(n, dtype=np.int64), np.diff(topology.ring_starts))
-        near = np.sort(rows * n + topology.ring_ids)
-        for end in (0, 1):
-            for corner in range(3):
-                code = edges[e_idx, end] * n + faces[f_idx, corner]
-                keep &= ~np.isin(code, near, assume_unique=False)
+        keep &= ~_rest_neighbours(topology, edges[e_idx], faces[f_idx])
     e_idx, f_idx = e_idx[keep], f_idx[keep]
     # Moller-Trumbore for the segment p0 + t (p1 - p0), t in [0, 1]
     p0, p1 = positions[edges[e_idx, 0]], positions[edges[e_idx, 1]]

@@ -12,7 +12,7 @@ from stages.simulation.action import ACTION_DIM, make_action, parse_action
 from stages.simulation.backend import init_taichi
 from stages.simulation.env import ClothEnv, ResetOptions, SimConfig
 from stages.simulation.material import ClothMaterial, MaterialRanges
-from stages.simulation.quality import count_edge_face_crossings, stretch_ratios
+from stages.simulation.quality import count_edge_face_crossings, stretch_ratios, triangle_intersections
 from stages.simulation.scripted import PARK, half_fold, half_fold_keypoints, move
 from tests.conftest import TEMPLATE_NAMES
 
@@ -58,6 +58,7 @@ def test_flat_garment_rests_near_its_rest_lengths(env):
     assert obs.vertices[:, 2].max() < 0.02, "a garment lies flat: its layers are only the collision gap apart"
     assert np.abs(env.solver.velocities()).max() < 0.05
     assert count_edge_face_crossings(obs.vertices, mesh.faces, env._topology(mesh)) == 0
+    assert len(triangle_intersections(obs.vertices, mesh.faces, env._topology(mesh))) == 0
 
 
 def test_lifting_a_grasped_corner_lifts_the_cloth_and_release_drops_it(env):
@@ -98,7 +99,7 @@ def test_closing_on_nothing_grasps_nothing(env):
 
 
 @pytest.mark.parametrize("name", ["tshirt_short", "tshirt_long", "hoodie", "vest", "trousers"])
-def test_half_fold_keeps_layers_apart(env, name):
+def test_half_fold_keeps_layers_apart(env, name, record_property):
     mesh = garment(name)
     env.reset(mesh, 0, ResetOptions(perfect=True, settle_steps=5))
     start = env.keypoints()
@@ -107,9 +108,17 @@ def test_half_fold_keeps_layers_apart(env, name):
     (grasped, _), (target, _) = half_fold_keypoints(mesh.category)
     travelled = np.linalg.norm((frames[-1].keypoints[grasped] - start[grasped])[:2])
     assert travelled > 0.8 * np.linalg.norm((start[target] - start[grasped])[:2]), "the hem is carried to the top"
-    crossings = count_edge_face_crossings(x, mesh.faces, env._topology(mesh))
-    assert crossings <= 0.02 * len(mesh.faces), f"{crossings} edge-face crossings"  # stated tolerance: 2 % of faces
-    assert np.percentile(stretch_ratios(x, env._topology(mesh)), 99) < 1.15
+    topology = env._topology(mesh)
+    crossings = count_edge_face_crossings(x, mesh.faces, topology)
+    # the independent measure: open3d's intersecting triangle pairs, outside the rest-pose neighbourhoods as ours
+    pairs = len(triangle_intersections(x, mesh.faces, topology))
+    record_property("edge_face_crossings", crossings)
+    record_property("open3d_intersecting_pairs", pairs)
+    both = f"{crossings} edge-face crossings, {pairs} open3d intersecting triangle pairs, {len(mesh.faces)} faces"
+    print(f"{name}: {both}")
+    assert max(crossings, pairs) <= 0.02 * len(mesh.faces), both  # stated tolerance: 2 % of faces
+    assert 0.1 <= (pairs + 1) / (crossings + 1) <= 10, f"the two measures disagree: {both}"
+    assert np.percentile(stretch_ratios(x, topology), 99) < 1.15
 
 
 def test_same_seed_same_result_on_cpu(env):
