@@ -142,7 +142,7 @@ def demo_worker(task: EpisodeTask) -> EpisodeOutcome:
         renderer = ctx.renderer(cfg.width_px, cfg.height_px)
         renderer.set_garment(garment, load_texture(task.garment_dir))
         video = np.stack([renderer.render(v, g, depth=False, mask=False).rgb for v, g in frames])
-        joints, ik_failures = _joint_angles(ctx.ik, episode.states)
+        joints, ik_failures = joint_angles(ctx.ik, episode.states)
         columns = {
             "observation.state": episode.states, ENVIRONMENT_STATE_KEY: episode.environment_states,
             "action": episode.actions, "weight": episode.weights,
@@ -157,7 +157,7 @@ def demo_worker(task: EpisodeTask) -> EpisodeOutcome:
     )  # fmt: skip
 
 
-def _joint_angles(ik: BimanualIK, states: np.ndarray) -> tuple[np.ndarray, int]:
+def joint_angles(ik: BimanualIK, states: np.ndarray) -> tuple[np.ndarray, int]:
     """Joint angles (JOINT_NAMES order) that put the tips where the states say, warm-started step to step."""
     out = np.zeros((len(states), len(JOINT_NAMES)), np.float32)
     previous, unreached = None, 0
@@ -224,19 +224,30 @@ class DemoSummary:
 DEMOS_STAGE = "folding.demonstrations"
 
 
+@dataclass(frozen=True)
+class Provenance:
+    """What the manifest rows of a batch of episodes say made them."""
+
+    stage: str = DEMOS_STAGE
+    code_version: str = DEMOS_CODE_VERSION
+    maker: str = "scripted-expert"  # the failure rows' provider
+    parents: tuple[str, ...] = ()  # besides each episode's garment (e.g. the policy that acted)
+
+
 def _episode_row(
     *, aid: str, outcome: EpisodeOutcome, info: EpisodeInfo, params: dict, root: Path, partition: str | None,
-    run_id: str | None, store: ArtifactStore,
+    run_id: str | None, store: ArtifactStore, made_by: Provenance,
 ) -> dict:  # fmt: skip
     """The ``demonstrations`` manifest row of a kept episode, committed to the dataset at ``root`` as ``info``."""
     digest, size = content_hash(store.fs, str(info.data_path))
     video = str(next(iter(info.video_paths.values())))
     task = outcome.task
     return {
-        "id": aid, "kind": "episode", "stage": DEMOS_STAGE, "partition": partition, "parent_ids": [task.garment_id],
-        "params_json": canonical_json(params), "seed": task.seed, "code_version": DEMOS_CODE_VERSION,
-        "content_hash": digest, "path": str(info.data_path), "size_bytes": size, "run_id": run_id,
-        "template_name": outcome.template, "category": outcome.category, "garment_id": task.garment_id,
+        "id": aid, "kind": "episode", "stage": made_by.stage, "partition": partition,
+        "parent_ids": [task.garment_id, *made_by.parents], "params_json": canonical_json(params), "seed": task.seed,
+        "code_version": made_by.code_version, "content_hash": digest, "path": str(info.data_path), "size_bytes": size,
+        "run_id": run_id, "template_name": outcome.template, "category": outcome.category,
+        "garment_id": task.garment_id,
         "dataset_root": str(Path(root).resolve()), "episode_index": info.episode_index, "video_path": video,
         "mode": task.config.mode, "strategy": outcome.strategy, "length": outcome.length,
         "fold_distance_m": outcome.distance_m, "failures_recovered": outcome.failures, "flipped": outcome.flipped,
@@ -244,19 +255,20 @@ def _episode_row(
     }  # fmt: skip
 
 
-def _failed_row(aid: str, outcome: EpisodeOutcome, partition: str | None, run_id: str | None) -> dict:
+def _failed_row(aid: str, outcome: EpisodeOutcome, partition: str | None, run_id: str | None,
+                made_by: Provenance) -> dict:  # fmt: skip
     if not np.isfinite(outcome.distance_m):
         why = "the simulation (of the episode or of its mesh_gt) blew up"
     elif not outcome.completed:
         why = "did not finish within max_steps"
     else:
         why = f"fold distance {outcome.distance_m:.4f} m is not below the success threshold"
-    fid = artifact_id("failure", [aid], {}, None, DEMOS_STAGE)
+    fid = artifact_id("failure", [aid], {}, None, made_by.stage)
     return {
-        "id": fid, "kind": "failure", "stage": DEMOS_STAGE, "partition": partition,
-        "parent_ids": [outcome.task.garment_id], "params_json": "{}", "seed": outcome.task.seed,
-        "code_version": DEMOS_CODE_VERSION, "content_hash": "", "path": "", "size_bytes": 0, "run_id": run_id,
-        "item_id": aid, "provider": "scripted-expert", "error": f"episode rejected: {why}",
+        "id": fid, "kind": "failure", "stage": made_by.stage, "partition": partition,
+        "parent_ids": [outcome.task.garment_id, *made_by.parents], "params_json": "{}", "seed": outcome.task.seed,
+        "code_version": made_by.code_version, "content_hash": "", "path": "", "size_bytes": 0, "run_id": run_id,
+        "item_id": aid, "provider": made_by.maker, "error": f"episode rejected: {why}",
     }  # fmt: skip
 
 
@@ -269,7 +281,7 @@ def garments_category(garments: list[tuple[str, str]]) -> str:
     return categories[0]
 
 
-def _open_dataset(root: Path, features: dict) -> LeRobotWriter:
+def open_dataset(root: Path, features: dict) -> LeRobotWriter:
     """The dataset at ``root``, new or resumed; one written by an older FoldNet (other features) is refused."""
     try:
         return LeRobotWriter(root, FPS, features, ROBOT_TYPE)
@@ -297,26 +309,48 @@ def generate_demonstrations(
     With a ``store``, each kept episode gets a ``demonstrations`` manifest row (parents: its garment) and each
     failed attempt a ``failures`` row; attempts already recorded there for this dataset are not run again."""
     cfg = request.config
-    writer = _open_dataset(root, dataset_features(cfg.width_px, cfg.height_px, garments_category(request.garments)))
+    writer = open_dataset(root, dataset_features(cfg.width_px, cfg.height_px, garments_category(request.garments)))
     params = recipe(cfg) | {"dataset_root": str(Path(root).resolve())}
-    done = set()
-    if store is not None:
-        done = store.manifest("demonstrations").ids() | set(store.manifest("failures").read(
-            {"stage": DEMOS_STAGE}).column("item_id").to_pylist())  # fmt: skip
-    tasks, ids = [], {}
-    if request.keep is not None and writer.total_episodes >= request.keep:
-        writer.close()
-        return DemoSummary(0, 0, 0.0, [], 0, 0, 0.0, [])
+    tasks = {}
     for i in range(request.episodes):
         gid, folder = request.garments[i % len(request.garments)]
         seed = episode_seed(request.seed, i)
         aid = artifact_id("episode", [gid], params, seed, DEMOS_CODE_VERSION)
-        if aid not in done:
-            tasks.append(EpisodeTask(gid, folder, seed, cfg, writer.format))
-            ids[(gid, seed)] = aid
+        tasks[aid] = EpisodeTask(gid, folder, seed, cfg, writer.format)
+    return record_episodes(root, writer, tasks, demo_worker, EpisodeBatch(params, request.workers, request.keep),
+                           store, progress, partition, run_id)  # fmt: skip
+
+
+@dataclass(frozen=True)
+class EpisodeBatch:
+    """How :func:`record_episodes` runs and records a batch of episode tasks."""
+
+    params: dict  # what decides an episode besides garment and seed (its rows' params_json)
+    workers: int = 1
+    keep: int | None = None  # stop once the dataset holds this many episodes
+    made_by: Provenance = Provenance()
+
+
+def record_episodes(
+    root: Path, writer: LeRobotWriter, tasks: dict, worker, batch: EpisodeBatch, store: ArtifactStore | None = None,
+    progress: bool = False, partition: str | None = None, run_id: str | None = None,
+) -> DemoSummary:  # fmt: skip
+    """Run ``worker`` on ``tasks`` (episode id -> task with ``garment_id``, ``seed`` and ``config.mode``; the
+    worker returns an :class:`EpisodeOutcome`) and commit the successes to ``writer``'s dataset at ``root``; with
+    a ``store``, manifest rows of the kept episodes and of the failed attempts, and tasks already recorded there
+    are skipped. Closes ``writer``."""
+    done = set()
+    if store is not None:
+        done = store.manifest("demonstrations").ids() | set(store.manifest("failures").read(
+            {"stage": batch.made_by.stage}).column("item_id").to_pylist())  # fmt: skip
+    todo = {aid: task for aid, task in tasks.items() if aid not in done}
+    if batch.keep is not None and writer.total_episodes >= batch.keep:
+        todo = {}
+    ids = {(task.garment_id, task.seed): aid for aid, task in todo.items()}
     start, kept, records = time.perf_counter(), 0, []
-    bar = tqdm(total=len(tasks), desc=f"demos ({cfg.mode})", unit="ep", disable=not progress)
-    outcomes = fan_out(demo_worker, tasks, request.workers)
+    mode = next(iter(tasks.values())).config.mode if tasks else ""
+    bar = tqdm(total=len(todo), desc=f"episodes ({mode})", unit="ep", disable=not progress)
+    outcomes = fan_out(worker, list(todo.values()), batch.workers)
     try:
         for n, outcome in enumerate(outcomes, start=1):
             aid = ids[(outcome.task.garment_id, outcome.task.seed)]
@@ -324,11 +358,11 @@ def generate_demonstrations(
                 info = writer.add_prepared(outcome.prepared)
                 kept += 1
                 if store is not None:
-                    row = _episode_row(aid=aid, outcome=outcome, info=info, params=params, root=root,
-                                       partition=partition, run_id=run_id, store=store)  # fmt: skip
+                    row = _episode_row(aid=aid, outcome=outcome, info=info, params=batch.params, root=root,
+                                       partition=partition, run_id=run_id, store=store, made_by=batch.made_by)
                     store.manifest("demonstrations").append([row])
             elif store is not None:
-                store.manifest("failures").append([_failed_row(aid, outcome, partition, run_id)])
+                store.manifest("failures").append([_failed_row(aid, outcome, partition, run_id, batch.made_by)])
             records.append({
                 "garment_id": outcome.task.garment_id, "seed": outcome.task.seed, "success": outcome.success,
                 "distance_m": outcome.distance_m, "length": outcome.length, "flipped": outcome.flipped,
@@ -338,7 +372,7 @@ def generate_demonstrations(
             elapsed = time.perf_counter() - start
             bar.set_postfix(ep_per_s=f"{n / elapsed:.2f}", success=f"{kept / n:.0%}")
             bar.update()
-            if request.keep is not None and writer.total_episodes >= request.keep:
+            if batch.keep is not None and writer.total_episodes >= batch.keep:
                 break
     finally:
         outcomes.close()  # leaving early (keep reached, or an error) cancels the attempts not started
@@ -351,4 +385,3 @@ def generate_demonstrations(
         ik_unreached_steps=sum(r["ik_unreached_steps"] for r in records), seconds=time.perf_counter() - start,
         outcomes=records,
     )  # fmt: skip
-

@@ -66,7 +66,8 @@ class PolicyRunner:
         self.history: deque[dict[str, np.ndarray]] = deque(maxlen=policy.config.n_obs_steps)
         self.queue: deque[np.ndarray] = deque()
 
-    def act(self, obs: Observation, image: np.ndarray | None = None) -> np.ndarray:
+    def observe(self, obs: Observation, image: np.ndarray | None = None) -> None:
+        """Remember an observation (one the policy acts on, or one of an expert's steps it will resume from)."""
         frame = {"state": state_of(obs.grippers)}
         if self.policy.config.observation == "keypoints":
             frame["environment_state"] = environment_state(obs.keypoints, self.category)
@@ -75,12 +76,19 @@ class PolicyRunner:
         self.history.append(frame)
         while len(self.history) < self.history.maxlen:  # the first observation repeats, as in training
             self.history.appendleft(self.history[0])
+
+    def act(self, obs: Observation, image: np.ndarray | None = None) -> np.ndarray:
+        self.observe(obs, image)
         if not self.queue:
             batch = {k: torch.from_numpy(np.stack([f[k] for f in self.history])[None]).to(self.device)
-                     for k in frame}  # fmt: skip
+                     for k in self.history[0]}  # fmt: skip
             chunk = self.policy.sample_chunk(batch, self.generator)
             self.queue.extend(self.policy.executed(chunk)[0].cpu().numpy().astype(np.float64))
         return self.queue.popleft()
+
+    def interrupt(self) -> None:
+        """Drop the actions queued from an older chunk (someone else acted meanwhile)."""
+        self.queue.clear()
 
 
 class GraspCounter:
@@ -131,7 +139,7 @@ class RolloutResult:
     frames: np.ndarray | None = None  # (T, H, W, 3) uint8 when a video was asked for
 
 
-class _Context:
+class RolloutContext:
     """Per process: the simulator, loaded policies, renderers, mesh_gt per (garment, strategy, flip)."""
 
     def __init__(self):
@@ -141,7 +149,7 @@ class _Context:
         self.env = ClothEnv(DEMO_SIM)
         self.policies: dict[str, DiffusionPolicy] = {}
         self.references = ReferenceFolds()
-        self.robot = None  # for the head camera, built on the first render
+        self._ik = None
         self.renderers: dict[tuple[int, int], list] = {}  # image size -> [renderer, garment folder it shows]
 
     def policy(self, folder: str) -> DiffusionPolicy:
@@ -149,23 +157,46 @@ class _Context:
             self.policies[folder] = load_policy(folder)
         return self.policies[folder]
 
-    def render(self, garment, garment_dir: str, obs: Observation, size: tuple[int, int]) -> np.ndarray:
-        from stages.rendering import GripperPose, Renderer, Scene
+    @property
+    def ik(self):
+        """The robot's IK (joint angles of recorded episodes), built on first use."""
         from stages.robot import BimanualIK
+
+        self._ik = self._ik or BimanualIK()
+        return self._ik
+
+    def renderer(self, garment, garment_dir: str, size: tuple[int, int]):
+        """The head camera's renderer of ``size`` (width, height), showing ``garment``."""
+        from stages.rendering import Renderer, Scene
         from stages.texturing.export import load_texture
 
         if size not in self.renderers:  # one GL renderer per image size and process, as demonstrations keep
-            self.robot = self.robot or BimanualIK().robot
-            self.renderers[size] = [Renderer(self.robot.head_camera(*size), Scene()), None]
+            self.renderers[size] = [Renderer(self.ik.robot.head_camera(*size), Scene()), None]
         renderer, shown = self.renderers[size]
         if shown != garment_dir:
             renderer.set_garment(garment, load_texture(garment_dir))
             self.renderers[size][1] = garment_dir
-        poses = [GripperPose(tuple(obs.grippers[g].position), obs.grippers[g].closed) for g in GRIPPERS]
-        return renderer.render(obs.vertices.astype(np.float32), poses, depth=False, mask=False).rgb
+        return renderer
+
+    def render(self, garment, garment_dir: str, obs: Observation, size: tuple[int, int]) -> np.ndarray:
+        renderer = self.renderer(garment, garment_dir, size)
+        return renderer.render(obs.vertices.astype(np.float32), gripper_poses(obs), depth=False, mask=False).rgb
 
 
-_CONTEXT: _Context | None = None
+_CONTEXT: RolloutContext | None = None
+
+
+def rollout_context() -> RolloutContext:
+    """This process's :class:`RolloutContext` (Taichi and GL contexts are per process)."""
+    global _CONTEXT
+    _CONTEXT = _CONTEXT or RolloutContext()
+    return _CONTEXT
+
+
+def gripper_poses(obs: Observation) -> list:
+    from stages.rendering import GripperPose
+
+    return [GripperPose(tuple(obs.grippers[g].position), obs.grippers[g].closed) for g in GRIPPERS]
 
 
 def _targets(action: np.ndarray) -> list[np.ndarray]:
@@ -175,9 +206,7 @@ def _targets(action: np.ndarray) -> list[np.ndarray]:
 
 def rollout_worker(task: RolloutTask) -> RolloutResult:
     """One closed-loop rollout of the policy on one garment from one randomized start."""
-    global _CONTEXT
-    _CONTEXT = _CONTEXT or _Context()
-    ctx, cfg = _CONTEXT, task.config
+    ctx, cfg = rollout_context(), task.config
     start = time.perf_counter()
     garment = load_garment(task.garment_dir)
     policy = ctx.policy(task.policy_dir)

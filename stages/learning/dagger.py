@@ -1,0 +1,383 @@
+"""KG-DAgger rounds: the policy acts, the keypoint monitor judges its grasps, the scripted expert recovers.
+
+Round i rolls policy M_i out on its own training garments from the demonstrations' randomized starts. The
+expert runs in the shadow: it holds the strategy's move list and a pointer to the move the policy is on, which
+advances when the policy lets go after a grasp the monitor judged good (a move is one grasp, carry and release).
+When the policy closes a gripper, the monitor watches the keypoint the shadow's current move assigns that gripper
+(the nearest detector keypoint when the move does not use that gripper); when it judges the grasp failed, the
+expert takes over: it opens and rises, plans the shadow's move again from the current keypoints (again after a
+failed grasp of its own) and, the move done, hands back to the policy: the policy resumes at a move boundary,
+grippers open, not in the middle of a carry it did not start. An episode ends when the shadow has no move
+left (then settles and pads as demonstrations do), after ``max_steps``, or when the policy stalls (the paper's
+rule; ``expert_takes_stalls`` lets the expert take over a stall instead, off by default: the paper gates on
+grasp failures only). Steps carry the paper's five stages, exactly as noised demonstrations label them, and the
+actor that chose each one (``policy`` or ``expert``); only successful episodes are kept.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import ClassVar, Protocol
+
+import numpy as np
+from pydantic_core import to_jsonable_python
+
+from stages.folding.demos import (
+    ENVIRONMENT_STATE_KEY,
+    VIDEO_KEY,
+    DemoSummary,
+    EpisodeBatch,
+    EpisodeOutcome,
+    Provenance,
+    dataset_features,
+    episode_seed,
+    garments_category,
+    joint_angles,
+    open_dataset,
+    record_episodes,
+    task_text,
+)  # fmt: skip
+from stages.folding.episode import (
+    BAD,
+    CORRECT,
+    DEMO_SIM,
+    RECOVERY,
+    RESUMED,
+    UNNOTICED,
+    Episode,
+    diverged,
+    fold_score,
+)  # fmt: skip
+from stages.folding.expert import FoldingExpert, waypoint_action
+from stages.folding.monitor import GraspMonitor
+from stages.folding.observation import environment_state, environment_state_names
+from stages.folding.plans import PARK_M, MotionConfig, assign_grippers
+from stages.garments.io import load_garment
+from stages.garments.keypoints import DETECTOR_CHANNELS, Category
+from stages.garments.mesh import GarmentMesh
+from stages.simulation.action import ACTION_DIM, GRIPPERS, STATE_DIM, Z_DIMS, make_action, parse_action, state_of
+from stages.simulation.env import ClothEnv, Observation
+from storage import ArtifactStore, artifact_id
+
+from .checkpoint import WEIGHTS, training_garments
+from .evaluate import PolicyRunner, RolloutConfig, gripper_poses, rollout_context
+
+POLICY, EXPERT = "policy", "expert"
+DAGGER_STAGE = "learning.dagger_rounds"
+#: part of every round episode's id: bumped when the same policy, garment and seed would record another episode
+DAGGER_CODE_VERSION = "dagger-1"
+ROUND_KEY = "dagger_round"  # the round's index in each episode's line of meta/episodes.jsonl
+ACTOR_FEATURE = {"dtype": "string", "shape": [1], "names": None}
+
+
+@dataclass(frozen=True)
+class DaggerConfig:
+    mode: ClassVar[str] = "kg_dagger"  # the datasets' ``mode`` column
+    rollout: RolloutConfig = field(default_factory=RolloutConfig)  # starts, cut-off, stall rule, monitor, metric
+    motion: MotionConfig = field(default_factory=MotionConfig)  # the expert's recoveries
+    max_recoveries: int = 6  # expert take-overs per episode; later failed grasps are left to the policy
+    expert_takes_stalls: bool = False  # a stalled policy hands over to the expert instead of ending the episode
+    pad_steps: int = 8  # no-op steps appended to mark termination, as demonstrations
+
+    def __post_init__(self) -> None:
+        if self.max_recoveries < 0 or self.pad_steps < 0:
+            raise ValueError("max_recoveries and pad_steps must be non-negative")
+
+
+class Actor(Protocol):
+    """The policy side of a round: chooses actions, and sees the expert's steps it will resume from."""
+
+    def act(self, obs: Observation) -> np.ndarray: ...
+
+    def observe(self, obs: Observation) -> None: ...
+
+    def interrupt(self) -> None: ...
+
+
+@dataclass(frozen=True)
+class DaggerEpisode:
+    episode: Episode  # mode "kg_dagger"; ``failures``: grasps the expert took over; ``completed``: shadow done
+    actors: np.ndarray  # (T,) str: POLICY or EXPERT per step
+    ended: str  # "done" | "stalled" | "max_steps" | "diverged"
+
+
+class _Steps:
+    """The recorded steps: what was observed, what was done, its stage and actor."""
+
+    def __init__(self, category: str):
+        self.category = category
+        self.states, self.environment, self.actions, self.stages, self.actors = [], [], [], [], []
+
+    def __len__(self) -> int:
+        return len(self.actions)
+
+    def add(self, obs: Observation, action: np.ndarray, stage: int, actor: str) -> None:
+        self.states.append(state_of(obs.grippers))
+        self.environment.append(environment_state(obs.keypoints, self.category))
+        self.actions.append(np.asarray(action, np.float32))
+        self.stages.append(stage)
+        self.actors.append(actor)
+
+    def mark_failed_attempt(self, attempt_start: int, close_step: int) -> None:
+        """Stage 2 from the attempt's start to the failed close, stage 3 after it (the paper's labels)."""
+        for t in range(attempt_start, len(self)):
+            if self.actors[t] == POLICY:
+                self.stages[t] = BAD if t <= close_step else UNNOTICED
+
+
+def run_dagger_episode(env: ClothEnv, garment: GarmentMesh, seed: int, actor: Actor,
+                       config: DaggerConfig = DaggerConfig(),
+                       on_step: Callable[[Observation], None] | None = None) -> DaggerEpisode:  # fmt: skip
+    """One KG-DAgger episode (see the module's docstring); ``on_step`` sees every observation acted on."""
+    cfg = config.rollout
+    obs = env.reset(garment, seed, cfg.reset)
+    shadow = FoldingExpert(garment, obs.flipped, cfg.strategy, config.motion)
+    monitors = {g: GraspMonitor(cfg.monitor) for g in GRIPPERS}
+    channels = DETECTOR_CHANNELS[Category(garment.category)]
+    steps = _Steps(garment.category)
+    label, recovering, failures = CORRECT, False, 0
+    attempt_start, close_step = 0, {g: 0 for g in GRIPPERS}  # stage 2 runs from attempt_start to a failed close
+    grasped = False  # a grasp of the shadow's current move proved good
+    was_closed = {g: False for g in GRIPPERS}
+    previous, still, ended = None, 0, "max_steps"
+
+    def execute(action: np.ndarray, stage: int, who: str) -> None:
+        nonlocal obs
+        if on_step is not None:
+            on_step(obs)
+        if who == EXPERT:
+            actor.observe(obs)
+        steps.add(obs, action, stage, who)
+        obs = env.step(action)
+
+    def take_over() -> bool:
+        """Open, rise and plan the shadow's move again; False when the shadow has nothing left to redo."""
+        for m in monitors.values():
+            m.reset()
+        actor.interrupt()
+        action = make_action(obs.grippers["left"].position, False, obs.grippers["right"].position, False)
+        execute(action.copy(), RECOVERY, EXPERT)
+        action[Z_DIMS] += config.motion.approach_m
+        execute(action, RECOVERY, EXPERT)
+        return shadow.restart_move(obs) is not None
+
+    def target_of(gripper: str) -> str:
+        """The keypoint a policy grasp is judged by: the shadow move's pick for this gripper, else the nearest."""
+        move = shadow.advance(obs)
+        assignment = assign_grippers(move, obs.keypoints) if move is not None else {}
+        if gripper in assignment:
+            return assignment[gripper]
+        tip = obs.grippers[gripper].position
+        return min(channels, key=lambda n: float(np.linalg.norm(obs.keypoints[n] - tip)))
+
+    while len(steps) < cfg.max_steps:
+        if diverged(obs.vertices):
+            ended = "diverged"
+            break
+        closed = {g: obs.grippers[g].closed for g in GRIPPERS}
+        if recovering and shadow.plan is None:  # the expert's move is done: the policy resumes at a move boundary
+            recovering, label, grasped, attempt_start, previous, still = False, RESUMED, False, len(steps), None, 0
+        if not recovering and not any(closed.values()) and shadow.advance(obs) is None:
+            ended = "done"
+            break
+        if recovering:
+            plan = shadow.plan
+            waypoint = shadow.next_waypoint()
+            execute(waypoint_action(waypoint), RECOVERY, EXPERT)
+            if waypoint.phase == "close":
+                for g, k in plan.assignment.items():
+                    monitors[g].arm({g: k}, {g: plan.pick_m[g]}, obs.keypoints)
+        else:
+            action = actor.act(obs)
+            if previous is not None:
+                moved = max(float(np.linalg.norm(parse_action(action)[g][0] - parse_action(previous)[g][0]))
+                            for g in GRIPPERS)  # fmt: skip
+                still = still + 1 if moved < cfg.stall_m else 0
+            previous = action
+            execute(action, label, POLICY)
+            for g in GRIPPERS:
+                now_closed = obs.grippers[g].closed
+                if now_closed and not was_closed[g]:
+                    close_step[g] = len(steps) - 1
+                    monitors[g].arm({g: target_of(g)}, {g: obs.grippers[g].position}, obs.keypoints)
+                elif was_closed[g] and not now_closed and not any(obs.grippers[h].closed for h in GRIPPERS):
+                    if grasped:  # the policy let go after a good grasp: the shadow's move is done
+                        shadow.move_index += 1
+                        grasped = False
+                    attempt_start = len(steps)
+            if still >= cfg.stall_actions:
+                if not (config.expert_takes_stalls and take_over()):
+                    ended = "stalled"
+                    break
+                recovering, still, previous = True, 0, None
+        was_closed = {g: obs.grippers[g].closed for g in GRIPPERS}
+        for g, monitor in monitors.items():
+            if not monitor.armed:
+                continue
+            good, failed = monitor.check(obs)
+            if failed and failures < config.max_recoveries:
+                failures += 1
+                if not recovering:
+                    steps.mark_failed_attempt(attempt_start, close_step[g])
+                recovering = take_over()
+                was_closed = {h: False for h in GRIPPERS}
+                break
+            grasped = grasped or bool(good)
+    completed = ended == "done"
+    park = make_action(PARK_M, False, PARK_M, False)
+    settle, pad = (0, 0) if ended == "diverged" else (cfg.settle_steps, config.pad_steps)
+    for _ in range(settle):
+        execute(park, label, EXPERT)
+    final = obs.vertices.copy()
+    for _ in range(pad):
+        execute(park, label, EXPERT)
+    stages = np.asarray(steps.stages, np.int64)
+    episode = Episode(
+        garment=garment.template, strategy=shadow.strategy, mode=DaggerConfig.mode, seed=seed, flipped=obs.flipped,
+        states=np.asarray(steps.states, np.float32).reshape(-1, STATE_DIM),
+        environment_states=np.asarray(steps.environment, np.float32).reshape(
+            -1, len(environment_state_names(garment.category))),
+        actions=np.asarray(steps.actions, np.float32).reshape(-1, ACTION_DIM), stages=stages,
+        weights=(stages != BAD).astype(np.float32), final_vertices=final, failures=failures, completed=completed,
+        padded=pad, diverged=ended == "diverged",
+    )  # fmt: skip
+    return DaggerEpisode(episode, np.asarray(steps.actors), ended)
+
+
+# ---- a round: rollouts on the policy's training garments, written as a LeRobot dataset ----------------------------
+
+
+@dataclass(frozen=True)
+class DaggerTask:
+    policy_dir: str
+    garment_id: str
+    garment_dir: str
+    seed: int
+    config: DaggerConfig
+    format: object  # the dataset's EpisodeFormat
+    round_index: int
+
+
+class _RenderedPolicy:
+    """A :class:`PolicyRunner` fed head-camera images when it observes them (image policies)."""
+
+    def __init__(self, runner: PolicyRunner, image: Callable[[Observation], np.ndarray | None]):
+        self.runner, self.image = runner, image
+
+    def act(self, obs: Observation) -> np.ndarray:
+        return self.runner.act(obs, self.image(obs))
+
+    def observe(self, obs: Observation) -> None:
+        self.runner.observe(obs, self.image(obs))
+
+    def interrupt(self) -> None:
+        self.runner.interrupt()
+
+
+def dagger_worker(task: DaggerTask) -> EpisodeOutcome:
+    """One round episode: roll out, judge against mesh_gt, and for a success render and encode it."""
+    ctx, cfg = rollout_context(), task.config
+    start = time.perf_counter()
+    garment = load_garment(task.garment_dir)
+    policy = ctx.policy(task.policy_dir)
+    size = cfg.rollout.image_size_px
+    sees_images = policy.config.observation == "image"
+
+    def image(obs: Observation) -> np.ndarray | None:
+        return ctx.render(garment, task.garment_dir, obs, size) if sees_images else None
+
+    frames = []
+
+    def keep(obs: Observation) -> None:
+        frames.append((obs.vertices.astype(np.float32), gripper_poses(obs)))
+
+    actor = _RenderedPolicy(PolicyRunner(policy, garment.category, task.seed), image)
+    run = run_dagger_episode(ctx.env, garment, task.seed, actor, cfg, on_step=keep)
+    episode = run.episode
+    reference = ctx.references.get(ctx.env, task.garment_id, garment, episode.strategy, episode.flipped)
+    distance, _ = fold_score(episode, reference, cfg.rollout.metric)
+    success = bool(np.isfinite(distance) and distance < cfg.rollout.metric.threshold_m)
+    prepared, ik_failures = None, 0
+    if success:
+        renderer = ctx.renderer(garment, task.garment_dir, size)
+        video = np.stack([renderer.render(v, g, depth=False, mask=False).rgb for v, g in frames])
+        joints, ik_failures = joint_angles(ctx.ik, episode.states)
+        columns = {
+            "observation.state": episode.states, ENVIRONMENT_STATE_KEY: episode.environment_states,
+            "action": episode.actions, "weight": episode.weights, "stage": episode.stages, "mode": episode.mode,
+            "garment_id": task.garment_id, "joint_angles": joints, "actor": run.actors,
+        }  # fmt: skip
+        prepared = task.format.prepare(columns, {VIDEO_KEY: video}, task_text(garment.category, episode.strategy),
+                                       {ROUND_KEY: task.round_index})  # fmt: skip
+    return EpisodeOutcome(
+        task=task, success=success, distance_m=distance, length=episode.length, failures=episode.failures,
+        flipped=episode.flipped, completed=episode.completed, ik_failures=ik_failures, prepared=prepared,
+        seconds=time.perf_counter() - start, template=garment.template, category=garment.category,
+        strategy=episode.strategy,
+    )  # fmt: skip
+
+
+def round_features(width_px: int, height_px: int, category: str) -> dict:
+    """A round dataset's columns: the demonstrations' plus who chose each step."""
+    return dataset_features(width_px, height_px, category) | {"actor": ACTOR_FEATURE}
+
+
+def policy_fingerprint(policy_dir: Path | str) -> str:
+    """The checkpoint's identity: the hash of its weights (a retrained M_i is another policy)."""
+    return hashlib.sha256((Path(policy_dir) / WEIGHTS).read_bytes()).hexdigest()[:16]
+
+
+@dataclass(frozen=True)
+class DaggerRoundRequest:
+    policy_dir: Path
+    garments: list[tuple[str, str]]  # (garment id, folder): the policy's training garments, used round robin
+    rollouts: int  # attempts; only successes are kept
+    round_index: int = 1
+    seed: int = 0  # rollout i starts from episode_seed(seed, i)
+    workers: int = 1
+    keep: int | None = None  # stop once the round's dataset holds this many episodes
+    config: DaggerConfig = field(default_factory=DaggerConfig)
+    policy_id: str | None = None  # the policy's artifact id, when it is one (a parent of every episode)
+
+    def __post_init__(self) -> None:
+        if self.rollouts < 1 or self.round_index < 1:
+            raise ValueError(f"rollouts ({self.rollouts}) and round_index ({self.round_index}) must be at least 1")
+
+
+def check_training_garments(policy_dir: Path, garments: list[tuple[str, str]]) -> None:
+    """A round rolls out on garments the policy trained on, never on held-out ones (evaluation's)."""
+    trained = training_garments(policy_dir)
+    unseen = sorted({g for g, _ in garments} - trained)
+    if unseen:
+        raise ValueError(f"{len(unseen)} of the round's garments are not in {policy_dir}'s training datasets (e.g. "
+                         f"{unseen[0]}): a DAgger round rolls out on training garments only")  # fmt: skip
+
+
+def run_dagger_round(root: Path, request: DaggerRoundRequest, store: ArtifactStore | None = None,
+                     progress: bool = False, partition: str | None = None,
+                     run_id: str | None = None) -> DemoSummary:  # fmt: skip
+    """Roll ``request.policy_dir`` out with expert recovery and commit the successful episodes to the round's
+    LeRobot dataset at ``root`` (``mode`` kg_dagger, the round in each episode's metadata); with a ``store``,
+    ``demonstrations`` manifest rows whose parents are the garment (and the policy). Resumable, as demonstrations."""
+    check_training_garments(Path(request.policy_dir), request.garments)
+    cfg = request.config
+    width, height = cfg.rollout.image_size_px
+    writer = open_dataset(root, round_features(width, height, garments_category(request.garments)))
+    fingerprint = policy_fingerprint(request.policy_dir)
+    params = to_jsonable_python({"dagger": cfg, "sim": DEMO_SIM}) | {
+        "policy": fingerprint, "round": request.round_index, "dataset_root": str(Path(root).resolve())}
+    tasks = {}
+    for i in range(request.rollouts):
+        gid, folder = request.garments[i % len(request.garments)]
+        seed = episode_seed(request.seed, i)
+        aid = artifact_id("episode", [gid, fingerprint], params, seed, DAGGER_CODE_VERSION)
+        tasks[aid] = DaggerTask(str(Path(request.policy_dir).resolve()), gid, folder, seed, cfg, writer.format,
+                                request.round_index)  # fmt: skip
+    made_by = Provenance(DAGGER_STAGE, DAGGER_CODE_VERSION, "kg-dagger",
+                         (request.policy_id,) if request.policy_id else ())  # fmt: skip
+    return record_episodes(root, writer, tasks, dagger_worker, EpisodeBatch(params, request.workers, request.keep,
+                           made_by), store, progress, partition, run_id)  # fmt: skip
