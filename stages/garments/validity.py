@@ -19,7 +19,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .mesh import BACK, FRONT, SEAM, GarmentMesh
-from .open3d_checks import open3d_mesh, open3d_report
+from .open3d_checks import open3d_report
 
 MIN_VALID_ANGLE_DEG = 10.0  # smallest 3D triangle angle we accept (the xy triangulation itself is >= 28 deg)
 MAX_KEYPOINT_ERROR_M = 1e-9
@@ -77,7 +77,7 @@ def check_mesh(mesh: GarmentMesh) -> MeshValidity:
         problems.append(f"{inverted} inverted triangles")
 
     # open3d: manifold edges and vertices, the border is exactly the openings, no triangle pierces another.
-    report = open3d_report(open3d_mesh(v, f))
+    report = open3d_report(v, f)
     if not report.edge_manifold:
         problems.append("non-manifold edges (open3d)")
     if not report.vertex_manifold:

@@ -9,7 +9,7 @@ from __future__ import annotations
 import numpy as np
 from scipy.spatial import cKDTree
 
-from stages.garments.open3d_checks import open3d_mesh, self_intersecting_pairs
+from stages.garments.open3d_checks import self_intersecting_pairs
 
 from .topology import ClothTopology
 
@@ -37,7 +37,7 @@ def triangle_intersections(
     """(k, 2) face ids of the triangle pairs that intersect, by open3d (pairs sharing a vertex are skipped);
     with ``topology``, as :func:`edge_face_crossings`, pairs within each other's rest-pose neighbourhood too."""
     faces = np.asarray(faces, dtype=np.int64)
-    pairs = self_intersecting_pairs(open3d_mesh(positions, faces))
+    pairs = self_intersecting_pairs(positions, faces)
     if topology is not None and len(pairs):
         pairs = pairs[~_rest_neighbours(topology, faces[pairs[:, 0]], faces[pairs[:, 1]])]
     return pairs

@@ -152,6 +152,24 @@ def test_files_round_trip_and_load_in_trimesh(tmp_path):
     assert np.allclose(other.bounds, [mesh.vertices.min(axis=0), mesh.vertices.max(axis=0)], atol=1e-6)
 
 
+def test_blocked_self_intersection_search_finds_what_open3d_finds_over_all_pairs():
+    import open3d as o3d
+
+    from stages.garments.open3d_checks import self_intersecting_pairs
+
+    mesh = synthesize_mesh(TEMPLATES["vest"], 2)
+    crumpled = mesh.vertices.copy()  # the lower half folded over the upper one and shaken: hundreds of crossings
+    y0 = np.median(crumpled[:, 1])
+    low = crumpled[:, 1] < y0
+    crumpled[low, 1] = 2 * y0 - crumpled[low, 1]
+    crumpled[low, 2] = 0.01 - crumpled[low, 2]
+    crumpled += np.random.default_rng(0).normal(0, 0.004, crumpled.shape)
+    whole = o3d.geometry.TriangleMesh(o3d.utility.Vector3dVector(crumpled), o3d.utility.Vector3iVector(mesh.faces))
+    expected = np.unique(np.sort(np.asarray(whole.get_self_intersecting_triangles()), axis=1), axis=0)
+    assert len(expected) > 100
+    np.testing.assert_array_equal(self_intersecting_pairs(crumpled, mesh.faces), expected)
+
+
 @pytest.mark.parametrize("name", TEMPLATE_NAMES)
 def test_welded_sim_obj_keeps_the_layers_sewn_in_trimesh_and_open3d(tmp_path, name):
     mesh = synthesize_mesh(TEMPLATES[name], 3)
