@@ -1,0 +1,41 @@
+"""From textured garments to a scored detector through the command line: `foldnet keypoints dataset` (a few
+small images), `view`, `train --preset tiny` (the loss falls), `evaluate` (table, JSON, overlays)."""
+
+import json
+
+import numpy as np
+
+from foldnet.cli import main
+from stages.keypoints.coco import VISIBLE, read_coco
+
+
+def test_dataset_train_evaluate(tmp_path, capsys):
+    data, store = tmp_path / "data", tmp_path / "store"
+    assert main(["keypoints", "dataset", "--data", str(store), "--template", "vest", "--count", "10",
+                 "--garments", "2", "--size", "240x160", "--edge-length", "0.04", "--out", str(data)]) == 0
+    labels = read_coco(data / "annotations.json")
+    assert len(labels) == 10 and all((data / lb.file_name).is_file() for lb in labels)
+    assert all(lb.width_px == 240 and lb.height_px == 160 for lb in labels)
+    flags = np.concatenate([lb.flags for lb in labels])
+    assert (flags == VISIBLE).mean() > 0.3  # most of a garment lying on the table shows
+    visible = np.concatenate([lb.points[lb.flags == VISIBLE] for lb in labels])
+    assert (visible >= 0).all() and (visible[:, 0] < 240).all() and (visible[:, 1] < 160).all()
+    assert main(["keypoints", "view", str(data), "--out", str(tmp_path / "labels.png"), "--samples", "4"]) == 0
+    assert (tmp_path / "labels.png").stat().st_size > 1000
+
+    model = tmp_path / "model"
+    assert main(["keypoints", "train", "--data", str(data), "--preset", "tiny", "--out", str(model)]) == 0
+    record = json.loads((model / "config.json").read_text())
+    assert record["category"] == "vest" and record["step"] == 30 and (model / "loss_curve.png").is_file()
+    state = __import__("torch").load(model / "training_state.pt", weights_only=False)
+    assert np.mean(state["losses"][-5:]) < np.mean(state["losses"][:5])  # it learns something
+
+    out = tmp_path / "eval"
+    assert main(["keypoints", "evaluate", "--model", str(model), "--coco", str(data / "annotations.json"),
+                 "--out", str(out), "--overlays", "4"]) == 0
+    metrics = json.loads((out / "metrics.json").read_text())
+    assert metrics["images"] == 10 and 0.0 <= metrics["map_4_8"] <= 1.0
+    assert len(metrics["per_channel"]) == 10  # a vest's channels
+    assert len(json.loads((out / "images.json").read_text())) == 10
+    assert (out / "overlays.png").is_file() and "| vest | 10 |" in (out / "table.md").read_text()
+    assert "mAP_4,8" in capsys.readouterr().out
