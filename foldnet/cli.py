@@ -431,6 +431,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--json", action="store_true", help="one JSON object on one line")
     p.add_argument("--count", type=int, default=MESHES_PER_TEMPLATE, help="garments per template (meshes)")
     p.set_defaults(func=cmd_bench)
+
+    from foldnet.keypoints_cli import add_keypoints_parser
+
+    add_keypoints_parser(sub)
     return parser
 
 
