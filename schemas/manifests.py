@@ -140,6 +140,43 @@ POLICY_EVALUATIONS_SCHEMA: pa.Schema = _manifest_schema(
     pa.field("rollouts_per_hour", pa.float64()),
 )
 
+KEYPOINT_IMAGES_SCHEMA: pa.Schema = _manifest_schema(
+    pa.field("template_name", pa.string()),
+    pa.field("category", pa.string()),
+    pa.field("images", pa.int64()),  # a COCO keypoints dataset folder: annotations.json, images/, masks/
+    pa.field("garments", pa.int64()),
+    pa.field("judge", pa.string()),  # heuristic: judged textures ("Ours"); none: random candidates ("w/o filter")
+    pa.field("visible_fraction", pa.float64()),  # of all keypoint labels
+    pa.field("hidden_fraction", pa.float64()),
+    pa.field("images_per_second", pa.float64()),
+)
+
+KEYPOINT_MODELS_SCHEMA: pa.Schema = _manifest_schema(
+    pa.field("template_name", pa.string()),
+    pa.field("category", pa.string()),
+    pa.field("preset", pa.string()),
+    pa.field("steps", pa.int64()),
+    pa.field("first_loss", pa.float64()),  # heatmap BCE, mean of the first 10 steps
+    pa.field("final_loss", pa.float64()),  # mean of the last 50 steps
+    pa.field("images", pa.int64()),
+    pa.field("train_seconds", pa.float64()),
+    pa.field("samples_per_second", pa.float64()),
+)
+
+KEYPOINT_EVALUATIONS_SCHEMA: pa.Schema = _manifest_schema(
+    pa.field("template_name", pa.string()),
+    pa.field("category", pa.string()),
+    pa.field("detector_id", pa.string()),
+    pa.field("dataset_id", pa.string()),
+    pa.field("images", pa.int64()),
+    pa.field("map_4_8", pa.float64()),  # mean AP over channels and the 4 / 8 px thresholds, visible keypoints
+    pa.field("ap_4px", pa.float64()),
+    pa.field("ap_8px", pa.float64()),
+    pa.field("akd_px", pa.float64()),  # mean distance of detected visible keypoints
+    pa.field("miss_rate", pa.float64()),  # visible keypoints without a detection
+    pa.field("ms_per_image", pa.float64()),
+)
+
 #: Items a stage could not make (e.g. a provider that kept failing). Not artifacts: ``path`` is empty and the
 #: failed item's would-be id is ``item_id``, so a re-run retries it.
 FAILURES_SCHEMA: pa.Schema = _manifest_schema(
@@ -159,5 +196,8 @@ MANIFEST_SCHEMAS: Mapping[str, pa.Schema] = types.MappingProxyType(
         "failures": FAILURES_SCHEMA,
         "policies": POLICIES_SCHEMA,
         "policy_evaluations": POLICY_EVALUATIONS_SCHEMA,
+        "keypoint_images": KEYPOINT_IMAGES_SCHEMA,
+        "keypoint_models": KEYPOINT_MODELS_SCHEMA,
+        "keypoint_evaluations": KEYPOINT_EVALUATIONS_SCHEMA,
     }
 )
