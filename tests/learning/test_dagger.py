@@ -115,3 +115,58 @@ def test_a_stalled_policy_ends_the_episode_unless_the_expert_may_take_stalls(env
 def test_dagger_config_is_validated():
     with pytest.raises(ValueError, match="non-negative"):
         DaggerConfig(max_recoveries=-1)
+
+
+@pytest.fixture(scope="module")
+def tiny_policy(tmp_path_factory):
+    """A store with two coarse vests, a 2-episode perfect dataset on them and a tiny policy trained on it."""
+    from stages.folding.demos import DemoConfig, DemoRequest, garment_folders, generate_demonstrations
+    from stages.garments.generate import MeshSetRequest
+    from stages.learning.config import PRESETS
+    from stages.learning.train import train_policy
+    from stages.texturing.generate import textured_garments
+    from storage import ArtifactStore
+
+    root = tmp_path_factory.mktemp("dagger")
+    store = ArtifactStore(root / "data")
+    request = MeshSetRequest(DEFAULT_TEMPLATES_DIR / "vest.yaml", count=2, seed=4, config=MeshConfig(edge_length_m=0.045))
+    folders = garment_folders(store, textured_garments(store, request).garments.rows)
+    generate_demonstrations(root / "base", DemoRequest(folders, 2, DemoConfig(width_px=64, height_px=48)), store)
+    tiny = PRESETS["tiny"]
+    train_policy([root / "base"], tiny.policy, tiny.train.model_copy(update={"steps": 4}), root / "m0",
+                 progress=False)  # fmt: skip
+    return store, folders, root
+
+
+def test_a_round_writes_a_kg_dagger_dataset_on_training_garments_only(tiny_policy):
+    import json
+
+    from stages.datasets import load_episode, validate_dataset
+    from stages.folding.metric import FoldMetricConfig
+    from stages.learning.dagger import DaggerRoundRequest, run_dagger_round
+    from stages.learning.data import load_demonstrations
+
+    store, folders, root = tiny_policy
+    # every rollout counts as a success here (a 10 m threshold), so that the tiny policy's episodes are written
+    anything = RolloutConfig(max_steps=12, image_size_px=(64, 48), metric=FoldMetricConfig(threshold_m=10.0))
+    request = DaggerRoundRequest(root / "m0", folders, 2, round_index=1, seed=3, config=DaggerConfig(rollout=anything),
+                                 policy_id="policy-m0")  # fmt: skip
+    summary = run_dagger_round(root / "round1", request, store)
+    assert summary.attempted == summary.kept == 2 and validate_dataset(root / "round1") == []
+    frame, videos = load_episode(root / "round1", 0)
+    assert set(frame["mode"]) == {"kg_dagger"} and set(frame["actor"]) <= {"policy", "expert"}
+    assert "policy" in set(frame["actor"]) and len(videos["observation.images.head"]) == len(frame)
+    lines = (root / "round1/meta/episodes.jsonl").read_text().splitlines()
+    assert [json.loads(line)["dagger_round"] for line in lines] == [1, 1]
+    rows = store.manifest("demonstrations").read({"mode": "kg_dagger"}).to_pylist()
+    assert len(rows) == 2 and all(r["parent_ids"][1:] == ["policy-m0"] for r in rows)
+    assert all(r["stage"] == "learning.dagger_rounds" for r in rows)
+    # M_1's data: the base and the round, aggregated by reference
+    data = load_demonstrations([root / "base", root / "round1"], "keypoints")
+    assert len(data.datasets) == 2 and data.datasets[1].episodes == 2
+    # a re-run finds the round done; garments the policy never trained on are refused
+    assert run_dagger_round(root / "round1", request, store).attempted == 0
+    from dataclasses import replace
+
+    with pytest.raises(ValueError, match="training garments only"):
+        run_dagger_round(root / "other", replace(request, garments=[("garment-unseen", folders[0][1])]), store)
