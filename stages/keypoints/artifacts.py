@@ -47,6 +47,18 @@ def judged_garments(store: ArtifactStore, template_path: Path, count: int, seed:
     return textured_garments(store, meshes, providers=Providers(judge=make_judge(judge))).garments.rows
 
 
+def unfiltered_twins(store: ArtifactStore, garment_rows: list[dict], partition: str | None = None,
+                     run_id: str | None = None) -> list[dict]:  # fmt: skip
+    """The same meshes as ``garment_rows`` textured again with the ``none`` judge (a random candidate of the same
+    K): the "w/o filter" garments beside judged ones, made or found."""
+    from stages.texturing.generate import TexturingRequest, make_garments, make_texture_candidates
+
+    mesh_rows = store.manifest("meshes").rows([g["mesh_id"] for g in garment_rows])
+    request = TexturingRequest(mesh_rows, partition=partition, run_id=run_id)
+    candidates = make_texture_candidates(store, request, Providers(judge=make_judge("none")))
+    return make_garments(store, candidates.rows, mesh_rows, partition, run_id).rows
+
+
 def _row(store: ArtifactStore, kind: str, aid: str, stage: str, parents: list[str], params: dict, seed: int | None,
          code_version: str, partition: str | None, run_id: str | None) -> dict:  # fmt: skip
     path = store.artifact_path(kind, aid)
