@@ -7,6 +7,7 @@ import dagster as dg
 from .defs.automation import automation_sensor, template_file_sensor
 from .defs.demonstrations import demonstrations
 from .defs.garments import garment_meshes, garment_templates
+from .defs.keypoints import keypoint_evaluations, keypoint_images, keypoint_models
 from .defs.learning import policies, policy_evaluations
 from .defs.resources import default_resources
 from .defs.texturing import garments, texture_candidates
@@ -16,7 +17,7 @@ def build_definitions(data_root: str | None = None, templates_dir: str | None = 
     """All definitions; resources from flags or the environment (see ``default_resources``)."""
     return dg.Definitions(
         assets=[garment_templates, garment_meshes, texture_candidates, garments, demonstrations, policies,
-                policy_evaluations],
+                policy_evaluations, keypoint_images, keypoint_models, keypoint_evaluations],
         sensors=[template_file_sensor, automation_sensor],
         resources=default_resources(data_root, templates_dir),
         # One asset partition per run: in-process execution avoids a subprocess per step (seconds on 2 cores).
