@@ -231,10 +231,79 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     return 0
 
 
+def _template_garments(store, template: str) -> dict[str, str]:
+    """Garment id -> folder of every textured garment of ``template`` in the store."""
+    from stages.folding.demos import garment_folders
+
+    name = _template_path(template).stem
+    return dict(garment_folders(store, store.manifest("garments").read({"template_name": name}).to_pylist()))
+
+
+def _dagger_config(args: argparse.Namespace):
+    from stages.learning.dagger import DaggerConfig
+    from stages.learning.evaluate import RolloutConfig
+
+    return DaggerConfig(rollout=RolloutConfig(max_steps=args.max_steps), expert_takes_stalls=args.expert_takes_stalls)
+
+
+def cmd_dagger_round(args: argparse.Namespace) -> int:
+    from stages.learning.checkpoint import training_garments
+    from stages.learning.dagger import DaggerRoundRequest, run_dagger_round
+    from storage import ArtifactStore, resolve_data_root
+
+    store = ArtifactStore(resolve_data_root(args.data))
+    known = _template_garments(store, args.template)
+    try:
+        trained = sorted(training_garments(args.policy) & set(known))
+        if not trained:
+            raise ValueError(f"none of {args.policy}'s training garments are {args.template} garments in {store.root}")
+        request = DaggerRoundRequest(Path(args.policy), [(g, known[g]) for g in trained], args.count, args.round,
+                                     args.seed, args.workers, args.keep, _dagger_config(args))  # fmt: skip
+        summary = run_dagger_round(Path(args.out), request, store, progress=True)
+    except (FileNotFoundError, ValueError) as exc:
+        raise SystemExit(f"foldnet dagger-round: {exc}") from None
+    print(f"round {args.round}: {summary.kept}/{summary.attempted} rollouts kept ({summary.failures_recovered} failed "
+          f"grasps recovered by the expert) in {args.out}")  # fmt: skip
+    return 0
+
+
+def cmd_dagger(args: argparse.Namespace) -> int:
+    from stages.learning.config import PRESETS
+    from stages.learning.loop import DaggerLoopRequest, dagger_loop
+    from storage import ArtifactStore, resolve_data_root
+
+    store = ArtifactStore(resolve_data_root(args.data))
+    preset = PRESETS[args.preset]
+    if args.steps:
+        preset = preset.model_copy(update={"train": preset.train.model_copy(update={"steps": args.steps})})
+    try:
+        request = DaggerLoopRequest([Path(d) for d in args.base], _template_garments(store, args.template),
+                                    args.rounds, args.keep, preset, args.attempts_per_keep, args.fine_tune,
+                                    args.seed, args.workers, _dagger_config(args))  # fmt: skip
+        records = dagger_loop(Path(args.out), request, store)
+    except (FileNotFoundError, ValueError) as exc:
+        raise SystemExit(f"foldnet dagger: {exc}") from None
+    for r in records:
+        print(f"round {r['round']}: {r['kept_now']} episodes kept now in {r['dataset']}; policy {r['policy']}")
+    return 0
+
+
 def cmd_experiment(args: argparse.Namespace) -> int:
-    from foldnet.experiments import policy_experiment
+    from foldnet.experiments import demo_methods_experiment, policy_experiment
     from storage import resolve_data_root
 
+    if args.name == "demo-methods":
+        result = demo_methods_experiment(
+            Path(resolve_data_root(args.data)), Path(args.out), args.template, args.trajectories, args.eval_count,
+            args.seed, args.eval_seed, args.garments, args.rounds, args.preset, args.steps, args.workers,
+            args.videos, args.max_steps, args.edge_length, args.attempts_per_keep,
+        )  # fmt: skip
+        for arm, r in result["arms"].items():
+            lo, hi = r["interval_95"]
+            print(f"{arm}: {r['episodes']} trajectories -> {r['successes']}/{r['rollouts']} folded "
+                  f"({r['success_rate']:.0%}, 95% CI {lo:.0%}-{hi:.0%})")  # fmt: skip
+        print(f"{args.out}/results.json, results.md, success_rates.png")
+        return 0
     result = policy_experiment(Path(resolve_data_root(args.data)), Path(args.out), args.template, args.demos,
                                args.garments, args.preset, args.steps, args.rollouts, args.workers, args.videos,
                                args.seed, args.eval_seed, args.max_steps, args.edge_length)  # fmt: skip
@@ -292,6 +361,15 @@ def cmd_bench(args: argparse.Namespace) -> int:
     result = BENCHMARKS[args.target](**({"per_template": args.count} if args.target == "meshes" else {}))
     print(json.dumps(result, indent=None if args.json else 2))
     return 0
+
+
+def _dagger_flags(p: argparse.ArgumentParser) -> None:
+    from stages.learning.evaluate import RolloutConfig
+
+    p.add_argument("--workers", type=int, default=1, help="spawned worker processes (one per core)")
+    p.add_argument("--max-steps", type=int, default=RolloutConfig().max_steps, help="rollout cut-off")
+    p.add_argument("--expert-takes-stalls", action="store_true", help="a stalled policy hands over to the expert "
+                   "instead of ending the episode (off: the paper gates on grasp failures only)")  # fmt: skip
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -391,8 +469,38 @@ def build_parser() -> argparse.ArgumentParser:
                    help="mesh edge length of the garments, metres (default %(default)s)")  # fmt: skip
     p.set_defaults(func=cmd_evaluate)
 
+    p = sub.add_parser("dagger-round", help="one KG-DAgger round: a policy rolled out with expert recovery, no Dagster")
+    _data_flag(p)
+    p.add_argument("--policy", required=True, help="the policy folder M_i (from foldnet train or foldnet dagger)")
+    p.add_argument("--template", required=True, help="template name or .yaml path: the policy's training garments of "
+                   "this template are rolled out on")  # fmt: skip
+    p.add_argument("--count", type=int, default=20, help="rollouts to attempt (only successes are kept)")
+    p.add_argument("--keep", type=int, help="stop once the round's dataset holds this many episodes")
+    p.add_argument("--round", type=int, default=1, help="the round's index i (recorded per episode)")
+    p.add_argument("--seed", type=int, default=0, help="initial states")
+    p.add_argument("--out", required=True, help="the round's dataset folder (created, or resumed)")
+    _dagger_flags(p)
+    p.set_defaults(func=cmd_dagger_round)
+
+    p = sub.add_parser("dagger", help="the KG-DAgger loop: M_0 on base data, then rounds and M_i, no Dagster")
+    _data_flag(p)
+    p.add_argument("--template", required=True, help="template name or .yaml path")
+    p.add_argument("--base", nargs="+", required=True, metavar="DATASET", help="demonstration datasets M_0 trains on")
+    p.add_argument("--rounds", type=int, default=2)
+    p.add_argument("--keep", type=int, default=50, help="successful episodes each round keeps")
+    p.add_argument("--attempts-per-keep", type=int, default=20, help="a round gives up after this many rollouts per "
+                   "episode to keep")  # fmt: skip
+    p.add_argument("--preset", choices=list(PRESETS), default="cpu")
+    p.add_argument("--steps", type=int, help="optimizer steps per policy (default: the preset's)")
+    p.add_argument("--fine-tune", action="store_true", help="M_i starts from M_i-1's weights (default: from scratch)")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--out", required=True, help="the loop's folder: policies/ and datasets/ (resumed when present)")
+    _dagger_flags(p)
+    p.set_defaults(func=cmd_dagger)
+
     p = sub.add_parser("experiment", help="reproducible experiments; results (JSON + PNG) in --out")
-    p.add_argument("name", choices=["policy"], help="policy: demonstrations -> a policy -> held-out evaluation")
+    p.add_argument("name", choices=["policy", "demo-methods"], help="policy: demonstrations -> a policy -> held-out "
+                   "evaluation; demo-methods: Perfect vs Noised vs KG-DAgger at equal trajectories")  # fmt: skip
     _data_flag(p)
     p.add_argument("--out", required=True, help="results folder, e.g. docs/experiments/policy-vest-cpu")
     p.add_argument("--template", default="vest")
@@ -407,6 +515,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--eval-seed", type=int, default=1, help="held-out garments and starts")
     p.add_argument("--max-steps", type=int, default=RolloutConfig().max_steps, help="rollout cut-off")
     p.add_argument("--edge-length", type=float, default=MeshConfig.edge_length_m, help=edge_help)
+    p.add_argument("--trajectories", type=int, default=200, help="demo-methods: training trajectories per arm")
+    p.add_argument("--eval-count", type=int, default=100, help="demo-methods: held-out rollouts per arm")
+    p.add_argument("--rounds", type=int, default=1, help="demo-methods: KG-DAgger rounds after M_0")
+    p.add_argument("--attempts-per-keep", type=int, default=20, help="demo-methods: a round's rollouts per kept one")
     p.set_defaults(func=cmd_experiment)
 
     p = sub.add_parser("sim", help="drop, drag or half-fold a garment in the cloth simulator; write the frames")

@@ -11,12 +11,14 @@ from stages.datasets import validate_dataset
 from stages.folding.demos import DemoConfig, DemoRequest, garment_folders, generate_demonstrations
 from stages.garments import DEFAULT_TEMPLATES_DIR
 from stages.garments.generate import MeshSetRequest
+from stages.garments.mesh import MeshConfig
 from stages.learning.checkpoint import load_policy, read_config
 from stages.learning.config import PRESETS
+from stages.learning.dagger import DaggerConfig
 from stages.learning.data import load_demonstrations
 from stages.learning.diagnose import open_loop_error
-from stages.garments.mesh import MeshConfig
 from stages.learning.evaluate import EvaluationRequest, RolloutConfig, evaluate_policy
+from stages.learning.loop import DaggerLoopRequest, dagger_loop, train_once
 from stages.learning.train import train_policy
 from stages.texturing.generate import textured_garments
 from storage import ArtifactStore
@@ -95,3 +97,159 @@ def policy_experiment(data: Path, out: Path, template: str = "vest", demos: int 
 
 
 EXPERIMENTS = {"policy": policy_experiment}
+
+
+# ---- foldnet experiment demo-methods ------------------------------------------------------------------------------
+
+ARMS = ("perfect", "noised", "kg_dagger")
+
+
+def _demo_methods_layout(data: Path, template: str, seed: int) -> Path:
+    return Path(data) / "experiments" / "demo-methods" / f"{template}-seed{seed}"
+
+
+def demo_methods_datasets(store: ArtifactStore, work: Path, train_folders: list[tuple[str, str]], trajectories: int,
+                          base: int, seed: int, workers: int) -> dict[str, Path]:  # fmt: skip
+    """The scripted datasets of the three arms, each exactly as large as asked: ``perfect-base`` (``base``
+    perfect episodes: KG-DAgger's M_0 trains on them), ``perfect-rest`` (the rest of the Perfect arm's
+    ``trajectories``) and ``noised`` (``trajectories`` noised episodes). Attempts are capped at five per kept
+    episode; each dataset resumes where it stopped."""
+    made = {}
+    for name, mode, keep, offset in (("perfect-base", "perfect", base, 0), ("perfect-rest", "perfect",
+                                     trajectories - base, 1), ("noised", "noised", trajectories, 2)):  # fmt: skip
+        root = work / "datasets" / name
+        request = DemoRequest(train_folders, 5 * keep, DemoConfig(mode=mode), seed * 10 + offset, workers, keep)
+        generate_demonstrations(root, request, store, progress=True)
+        if validate_dataset(root):
+            raise RuntimeError(f"{root}: invalid dataset")
+        made[name] = root
+    return made
+
+
+def _arm_preset(preset: str, steps: int | None, seed: int):
+    chosen = PRESETS[preset]
+    train = chosen.train.model_copy(update={"seed": seed} | ({"steps": steps} if steps else {}))
+    return chosen.model_copy(update={"train": train})
+
+
+def _evaluate_arm(policy_dir: Path, held_out: list[tuple[str, str]], count: int, seed: int, workers: int,
+                  videos: int, config: RolloutConfig) -> dict:  # fmt: skip
+    """The arm's held-out evaluation (the same garments and initial-state seeds for every arm), made once."""
+    out = policy_dir.parent.parent / "evaluations" / f"{policy_dir.name}-seed{seed}-n{count}"
+    if not (out / "summary.json").is_file():
+        request = EvaluationRequest(policy_dir, held_out, count, seed, workers, videos, config)
+        evaluate_policy(request, out, progress=True)
+    return json.loads((out / "summary.json").read_text()) | {"folder": str(out)}
+
+
+def demo_methods_experiment(data: Path, out: Path, template: str = "tshirt_short", trajectories: int = 200,
+                            eval_count: int = 100, seed: int = 0, eval_seed: int = 1, garments: int = 100,
+                            rounds: int = 1, preset: str = "cpu", steps: int | None = None, workers: int = 2,
+                            videos: int = 4, max_steps: int = RolloutConfig().max_steps,
+                            edge_length_m: float = MeshConfig.edge_length_m, attempts_per_keep: int = 20,
+                            ) -> dict:  # fmt: skip
+    """Perfect vs Noised vs KG-DAgger with the same number of training trajectories (the paper's Fig. 7a).
+
+    Perfect: ``trajectories`` perfect demonstrations. Noised: as many noised ones (grasps shifted, recovered by
+    the expert). KG-DAgger: M_0 trains on the first half of the Perfect arm's demonstrations (its base set), then
+    ``rounds`` rounds roll M_i out on M_0's training garments and keep equal shares of successful recovery
+    episodes until the total is ``trajectories`` (less the remainder of that division); the arm's policy trains
+    from scratch on all of them (the paper's final model). Every arm trains with the same preset and steps and is evaluated on the same ``eval_count``
+    held-out garments of ``eval_seed`` with the same initial-state seeds. Each finished piece (dataset, policy,
+    evaluation) is found again on a re-run, so an interrupted run resumes."""
+    store = ArtifactStore(data)
+    template_path = DEFAULT_TEMPLATES_DIR / f"{template}.yaml"
+    work = _demo_methods_layout(data, template, seed)
+    started, seconds = time.perf_counter(), {}
+
+    def rows(count: int, garment_seed: int) -> list[tuple[str, str]]:
+        meshes = MeshSetRequest(template_path, count=count, seed=garment_seed, config=MeshConfig(edge_length_m=edge_length_m))
+        made = textured_garments(store, meshes, progress=True)
+        return garment_folders(store, made.garments.rows)
+
+    base = trajectories // 2
+    datasets = demo_methods_datasets(store, work, rows(garments, seed), trajectories, base, seed, workers)
+    seconds["scripted_datasets_s"] = time.perf_counter() - started
+    arms = {"perfect": [datasets["perfect-base"], datasets["perfect-rest"]], "noised": [datasets["noised"]]}
+    chosen = _arm_preset(preset, steps, seed)
+    policies = {}
+    for arm in ("perfect", "noised"):
+        t0 = time.perf_counter()
+        policies[arm] = train_once(arms[arm], chosen, work / "policies" / arm, {"preset": preset, "arm": arm})
+        seconds[f"{arm}_train_s"] = time.perf_counter() - t0
+    t0 = time.perf_counter()
+    keep = (trajectories - base) // rounds
+    rollout = RolloutConfig(max_steps=max_steps)
+    loop = DaggerLoopRequest([datasets["perfect-base"]], dict(rows(garments, seed)), rounds, keep, chosen,
+                             attempts_per_keep, seed=seed, workers=workers, config=DaggerConfig(rollout=rollout))
+    records = dagger_loop(work, loop, store)
+    policies["kg_dagger"] = Path(records[-1]["policy"])
+    seconds["kg_dagger_loop_s"] = time.perf_counter() - t0
+    held_out = rows(eval_count, eval_seed)
+    results = {}
+    for arm in ARMS:
+        t0 = time.perf_counter()
+        results[arm] = _evaluate_arm(policies[arm], held_out, eval_count, eval_seed, workers, videos, rollout)
+        results[arm]["policy"] = str(policies[arm])
+        results[arm]["episodes"] = sum(d["episodes"] for d in read_config(policies[arm])["datasets"])
+        results[arm]["train_seconds"] = read_config(policies[arm]).get("train_seconds")
+        seconds[f"{arm}_evaluate_s"] = time.perf_counter() - t0
+    out.mkdir(parents=True, exist_ok=True)
+    result = {"experiment": "demo-methods", "template": template, "trajectories": trajectories, "base": base,
+              "rounds": rounds, "dagger_rounds": records, "preset": preset, "steps": steps or PRESETS[preset].train.steps,
+              "eval_count": eval_count, "seed": seed, "eval_seed": eval_seed, "arms": results,
+              "seconds": seconds}  # fmt: skip
+    (out / "results.json").write_text(json.dumps(result, indent=1))
+    (out / "results.md").write_text(_arms_table(result))
+    plot_arms(result, out / "success_rates.png")
+    for arm in ARMS:
+        _copy_strips(Path(results[arm]["folder"]), out, arm)
+    return result
+
+
+def _arms_table(result: dict) -> str:
+    lines = ["| arm | trajectories | folded | success | 95% interval | failed grasps | train min |",
+             "|---|---|---|---|---|---|---|"]  # fmt: skip
+    for arm in ARMS:
+        r = result["arms"][arm]
+        lo, hi = r["interval_95"]
+        minutes = (r.get("train_seconds") or float("nan")) / 60
+        lines.append(f"| {arm} | {r['episodes']} | {r['successes']}/{r['rollouts']} | {r['success_rate']:.0%} | "
+                     f"{lo:.0%}-{hi:.0%} | {r['failed_grasps']} | {minutes:.1f} |")  # fmt: skip
+    return "\n".join(lines) + "\n"
+
+
+def plot_arms(result: dict, path: Path) -> None:
+    """Success rate per arm with its 95% Wilson interval, as the paper's Fig. 7(a)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    rates = [result["arms"][a]["success_rate"] for a in ARMS]
+    low = [r - result["arms"][a]["interval_95"][0] for a, r in zip(ARMS, rates)]
+    high = [result["arms"][a]["interval_95"][1] - r for a, r in zip(ARMS, rates)]
+    fig, ax = plt.subplots(figsize=(5, 3.5), dpi=100)
+    labels = [f"{a}\n({result['arms'][a]['episodes']})" for a in ARMS]
+    ax.bar(labels, rates, yerr=[low, high], capsize=6, color=["tab:gray", "tab:blue", "tab:green"])
+    ax.set_ylim(0, 1)
+    ax.set_ylabel("held-out success rate")
+    ax.set_title(f"{result['template']}: {result['eval_count']} rollouts per arm (95% CI)")
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)
+
+
+def _copy_strips(evaluation: Path, out: Path, arm: str) -> None:
+    """A strip of one failed rollout of the arm (and one success), where recorded."""
+    import pyarrow.parquet as pq
+
+    for row in pq.read_table(evaluation / "rollouts.parquet").to_pylist():
+        if row.get("video_path"):
+            kind = "success" if row["success"] else "failure"
+            target = out / f"{arm}_{kind}.png"
+            if not target.exists():
+                shutil.copy2((evaluation / row["video_path"]).with_suffix(".png"), target)
+
+
+EXPERIMENTS["demo-methods"] = demo_methods_experiment

@@ -163,3 +163,37 @@ def test_the_policy_experiment_writes_its_results(tmp_path, capsys):
     assert result["evaluation"]["rollouts_table"][0]["steps"] <= 6 and "held-out rollouts folded" in capsys.readouterr().out
     assert (out / "loss_curve.png").is_file() and (out / "evaluation_summary.png").is_file()
     assert len(list(out.glob("*_rollout_000.png"))) == 1  # the one recorded rollout's strip, named by its outcome
+
+
+def test_the_demo_methods_experiment_and_the_dagger_commands(tmp_path, capsys):
+    """Three arms at equal trajectories, evaluated on the same held-out starts; then one round and a loop by hand."""
+    data, out = tmp_path / "d", tmp_path / "results"
+    tiny = ["--preset", "tiny", "--steps", "2", "--workers", "1", "--max-steps", "8"]
+    assert main(["experiment", "demo-methods", "--data", str(data), "--out", str(out), "--template", "vest",
+                 "--trajectories", "4", "--eval-count", "2", "--garments", "2", "--rounds", "1",
+                 "--attempts-per-keep", "1", "--videos", "1", "--edge-length", "0.045", *tiny]) == 0  # fmt: skip
+    result = json.loads((out / "results.json").read_text())
+    arms = result["arms"]
+    assert set(arms) == {"perfect", "noised", "kg_dagger"}
+    assert arms["perfect"]["episodes"] == arms["noised"]["episodes"] == 4  # equal trajectories
+    assert 2 <= arms["kg_dagger"]["episodes"] <= 4  # the base set plus what its round kept (at most 2)
+    assert all(a["rollouts"] == 2 and a["seed"] == 1 for a in arms.values())  # the same held-out starts
+    assert (out / "success_rates.png").is_file() and "| kg_dagger |" in (out / "results.md").read_text()
+    assert "perfect: 4 trajectories" in capsys.readouterr().out
+    work = data / "experiments" / "demo-methods" / "vest-seed0"
+    m0 = work / "policies" / "kg_dagger-m0"
+    assert result["dagger_rounds"][0]["rolled_out"] == str(m0)
+    # a round by hand from M_0, on its training garments
+    round_dir = tmp_path / "round"
+    assert main(["dagger-round", "--data", str(data), "--policy", str(m0), "--template", "vest", "--count", "1",
+                 "--out", str(round_dir), "--max-steps", "6"]) == 0  # fmt: skip
+    assert "round 1: " in capsys.readouterr().out
+    with pytest.raises(SystemExit, match="training garments"):
+        main(["dagger-round", "--data", str(tmp_path / "empty"), "--policy", str(m0), "--template", "vest",
+              "--out", str(tmp_path / "r2")])  # fmt: skip
+    # the whole loop by hand, fine-tuning M_1 from M_0
+    base = work / "datasets" / "perfect-base"
+    assert main(["dagger", "--data", str(data), "--template", "vest", "--base", str(base), "--rounds", "1", "--keep",
+                 "1", "--attempts-per-keep", "1", "--fine-tune", "--out", str(tmp_path / "loop"), *tiny]) == 0
+    final = json.loads((tmp_path / "loop" / "policies" / "kg_dagger" / "config.json").read_text())
+    assert final["train"]["init_from"] == str(tmp_path / "loop" / "policies" / "kg_dagger-m0")

@@ -63,6 +63,8 @@ class TrainConfig(BaseModel):
     seed: int = 0
     device: Literal["auto", "cpu", "cuda"] = "auto"
     threads: int | None = Field(None, ge=1, description="torch CPU threads (default: torch's)")
+    init_from: str | None = Field(None, description="a policy folder whose EMA weights start the run (fine-tuning "
+                                  "M_i into M_i+1 in a DAgger loop); None: from scratch")  # fmt: skip
 
 
 class Preset(BaseModel):

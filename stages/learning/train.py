@@ -65,6 +65,8 @@ def train_policy(datasets: list[Path], policy_config: PolicyConfig, train_config
                                out / "frame_cache")  # fmt: skip
     sampler = WindowSampler(data, policy_config)
     policy = DiffusionPolicy(policy_config, fit_stats(data)).to(device)
+    if train_config.init_from and not (resume and (out / TRAINING_STATE).exists()):
+        start_from(policy, Path(train_config.init_from))
     optimizer = torch.optim.AdamW(policy.parameters(), lr=train_config.learning_rate,
                                   weight_decay=train_config.weight_decay)  # fmt: skip
     schedule = get_cosine_schedule_with_warmup(optimizer, train_config.warmup_steps, train_config.steps)
@@ -131,6 +133,22 @@ def train_policy(datasets: list[Path], policy_config: PolicyConfig, train_config
         loader_samples_per_second=samples / loader_s if loader_s else float("inf"),
         frames=len(data), episodes=sum(d.episodes for d in data.datasets),
     )  # fmt: skip
+
+
+NORMALISERS = ("action_norm.", "state_norm.", "environment_norm.")
+
+
+def start_from(policy: DiffusionPolicy, folder: Path) -> None:
+    """Load another policy's EMA weights into ``policy`` (same network config); the normalisers keep the ranges
+    fit on this run's data, which may be wider than the old run's."""
+    saved = read_config(folder)
+    if saved["policy"] != policy.config.model_dump(mode="json"):
+        raise ValueError(f"train.init_from {folder}: its policy config differs from this run's; fine-tuning needs "
+                         f"the same network")  # fmt: skip
+    weights = {k: v for k, v in saved_state(folder, ema=True).items() if not k.startswith(NORMALISERS)}
+    missing, unexpected = policy.load_state_dict(weights, strict=False)
+    if unexpected or any(not k.startswith(NORMALISERS) for k in missing):
+        raise ValueError(f"train.init_from {folder}: weights do not match (missing {missing}, unexpected {unexpected})")
 
 
 def _restore(out, policy, optimizer, schedule, ema, data: Demonstrations, policy_config, train_config):
