@@ -8,7 +8,7 @@ crash resumes there) and only the finished checkpoint becomes the artifact ``art
 from __future__ import annotations
 
 import shutil
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 from pydantic_core import to_jsonable_python
@@ -32,6 +32,8 @@ class PolicyRequest:
     preset_name: str
     preset: Preset
     modes: tuple[str, ...] = ("perfect",)  # demonstration datasets trained on: <root>/datasets/<mode>/<template>
+    datasets: tuple[str, ...] = ()  # these dataset folders instead of the modes' (a DAgger round's M_i)
+    extra: dict = field(default_factory=dict)  # more of what decides the policy (a round's index), in its params
 
 
 def _local_root(store: ArtifactStore) -> Path:
@@ -54,18 +56,19 @@ def train_policy_artifact(store: ArtifactStore, request: PolicyRequest, partitio
                           run_id: str | None = None, progress: bool = False) -> dict:  # fmt: skip
     """Train (or find) the policy of ``request`` and return its ``policies`` manifest row (parents: the
     episodes of the datasets it trained on)."""
-    roots = dataset_roots(store, request.template, request.modes)
+    roots = [Path(d) for d in request.datasets] or dataset_roots(store, request.template, request.modes)
     episodes = store.manifest("demonstrations").read({"dataset_root": [str(r.resolve()) for r in roots]})
     parents = sorted(episodes.column("id").to_pylist())
     params = {"preset": request.preset_name, "policy": request.preset.policy.model_dump(mode="json"),
-              "train": request.preset.train.model_dump(mode="json"), "modes": list(request.modes)}  # fmt: skip
+              "train": request.preset.train.model_dump(mode="json"), "modes": list(request.modes),
+              } | request.extra  # fmt: skip
     pid = artifact_id("policy", parents, params, request.preset.train.seed, POLICY_CODE_VERSION)
     manifest = store.manifest("policies")
     if pid in manifest.ids():
         return manifest.rows([pid])[0]
     work = _local_root(store) / "training" / pid
     result = train_policy(roots, request.preset.policy, request.preset.train, work, resume=True, progress=progress,
-                          extra={"template": request.template, "preset": request.preset_name})  # fmt: skip
+                          extra={"template": request.template, "preset": request.preset_name} | request.extra)
     with store.write_artifact("policy", pid) as tmp:
         for name in (WEIGHTS, CONFIG, LOSS_CURVE):
             shutil.copy2(work / name, tmp / name)
