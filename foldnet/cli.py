@@ -37,12 +37,14 @@ def cmd_demo(args: argparse.Namespace) -> int:
         failed = f", {p['failed']} failed" if p["failed"] else ""
         demos = f", {p['episodes']} demonstrations" if "episodes" in p else ""
         demos += f", tiny policy folds {p['success_rate']:.0%} of held-out starts" if "success_rate" in p else ""
+        demos += f", its DAgger round kept {p['dagger_round_kept']}" if "dagger_round_kept" in p else ""
         print(f"  {key:14s} {p['valid']:4d}/{p['meshes']:<4d} valid meshes, {p['garments']:4d} textured garments"
               f"{demos}{failed}   preview: {p['garments_grid']}", flush=True)  # fmt: skip
 
     print(f"FoldNet demo: templates -> meshes -> texture candidates -> garments -> demonstrations -> policies -> "
-          f"policy evaluations, {args.count} garments, {args.demos} demonstration attempts and {args.rollouts} "
-          f"evaluation rollouts of a tiny policy per template\n", flush=True)  # fmt: skip
+          f"policy evaluations -> a KG-DAgger round -> its evaluation, {args.count} garments, {args.demos} "
+          f"demonstration attempts and {args.rollouts} evaluation rollouts of a tiny policy per template\n",
+          flush=True)  # fmt: skip
     report = run_demo(
         resolve_data_root(args.data),
         count=args.count,

@@ -2,15 +2,17 @@
 
 from __future__ import annotations
 
+import datetime as dt
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Callable
 
 import dagster as dg
 
 from storage import ArtifactStore
 
 from .definitions import build_definitions
+from .defs.dagger import dagger_evaluations, dagger_rounds
 from .defs.demonstrations import demonstrations
 from .defs.garments import garment_meshes, garment_templates
 from .defs.learning import policies, policy_evaluations
@@ -39,8 +41,8 @@ def run_demo(
 ) -> DemoReport:
     """One run per template partition through meshes, texture candidates and garments, then ``demos`` attempted
     perfect-mode demonstrations per template (0: none), like backfills from the UI; where episodes were kept, a
-    ``tiny`` policy (seconds of training: it folds nothing, it shows the lineage) and ``rollouts`` evaluation
-    rollouts of it on held-out garments (0: none). ``on_partition`` reports progress."""
+    ``tiny`` policy (seconds of training: it folds nothing, it shows the lineage), ``rollouts`` evaluation
+    rollouts of it on held-out garments and one KG-DAgger round (0: none). ``on_partition`` reports progress."""
     instance = local_instance(data_root)
     defs = build_definitions(data_root, templates_dir)
     resources = defs.resources
@@ -94,22 +96,36 @@ def run_demo(
     return DemoReport(store.root, str(Path(instance.root_directory)), manifests, partitions)
 
 
+ALL_ASSETS = [garment_templates, garment_meshes, texture_candidates, garments, demonstrations, policies,
+              policy_evaluations, dagger_rounds, dagger_evaluations]  # fmt: skip
+QUIET = {"loggers": {"console": {"config": {"log_level": "WARNING"}}}}
+
+
 def _learn(instance, resources, key: str, rollouts: int, edge_length_m: float | None) -> dict:
-    """A tiny policy on the template's perfect demonstrations and its evaluation on ``rollouts`` held-out starts."""
-    evaluation = {"rollouts": rollouts, "garments": rollouts, "workers": 1, "videos": 1, "max_steps": 100}
+    """A tiny policy on the template's perfect demonstrations and its evaluation on ``rollouts`` held-out starts,
+    then one KG-DAgger round of it (``rollouts`` attempts; a tiny policy rarely folds, so the round usually keeps
+    nothing and its policy stays M_0) and the round policy's evaluation."""
+    evaluation = {"rollouts": rollouts, "garments": rollouts, "workers": 1, "videos": 1, "max_steps": 100} | (
+        {"edge_length_m": edge_length_m} if edge_length_m else {})  # fmt: skip
     run = dg.materialize(
-        [garment_templates, garment_meshes, texture_candidates, garments, demonstrations, policies, policy_evaluations],
-        selection=[policies, policy_evaluations], instance=instance, resources=resources, partition_key=key,
+        ALL_ASSETS, selection=[policies, policy_evaluations], instance=instance, resources=resources,
+        partition_key=key, tags={"foldnet/source": "demo"},
         run_config={"ops": {"policies": {"config": {"preset": "tiny"}},
-                            "policy_evaluations": {"config": evaluation | (
-                                {"edge_length_m": edge_length_m} if edge_length_m else {})}},
-                    "loggers": {"console": {"config": {"log_level": "WARNING"}}}},
-        tags={"foldnet/source": "demo"},
+                            "policy_evaluations": {"config": evaluation}}} | QUIET,
     )  # fmt: skip
     policy = run.asset_materializations_for_node("policies")[0].metadata
     meta = run.asset_materializations_for_node("policy_evaluations")[0].metadata
+    night = (dt.date.today() - dt.timedelta(days=1)).isoformat()  # the partition the nightly schedule runs now
+    round_config = {"keep": 1, "attempts_per_keep": rollouts, "preset": "tiny", "workers": 1, "max_steps": 100}
+    round_run = dg.materialize(
+        ALL_ASSETS, selection=[dagger_rounds, dagger_evaluations], instance=instance, resources=resources,
+        partition_key=dg.MultiPartitionKey({"template": key, "night": night}), tags={"foldnet/source": "demo"},
+        run_config={"ops": {"dagger_rounds": {"config": round_config},
+                            "dagger_evaluations": {"config": evaluation}}} | QUIET,
+    )  # fmt: skip
+    dagger = round_run.asset_materializations_for_node("dagger_rounds")[0].metadata
     return {"policy": policy["policy"].value, "success_rate": meta["success_rate"].value,
-            "evaluation": meta["evaluation"].value}  # fmt: skip
+            "evaluation": meta["evaluation"].value, "dagger_round_kept": dagger["kept_now"].value}  # fmt: skip
 
 
 def _grid(metadata) -> str | None:

@@ -76,7 +76,7 @@ def test_demo_end_to_end_then_lineage(tmp_path):
         assert validate_dataset(Path(root)) == []
 
     # where episodes were kept, a tiny policy and its evaluation, reaching back to the template
-    trained = {e["template_name"] for e in episodes}
+    trained = {e["template_name"] for e in episodes if e["mode"] == "perfect"}
     policies = store.manifest("policies").read().to_pylist()
     assert {p["template_name"] for p in policies} == {e["template_name"] for e in evaluations} == trained
     assert all(e["rollouts"] == 1 and e["policy_id"] in {p["id"] for p in policies} for e in evaluations)
@@ -87,7 +87,13 @@ def test_demo_end_to_end_then_lineage(tmp_path):
     from dagster import DagsterInstance
 
     instance = DagsterInstance.from_config(str(data / "dagster"))
-    assert len(instance.get_runs()) == 10 + len(trained)  # per template: meshes -> garments, demonstrations, learning
+    # per template: meshes -> garments, demonstrations, policy + evaluation, a DAgger round + its evaluation
+    assert len(instance.get_runs()) == 10 + 2 * len(trained)
+    assert done.stdout.count("its DAgger round kept") == len(trained)
+    from dagster import AssetKey
+
+    rounds = instance.fetch_materializations(AssetKey("dagger_rounds"), limit=100).records
+    assert {r.partition_key.split("|")[1] for r in rounds} == trained  # keys read night|template
 
 
 def test_sim_command_writes_frames_and_pictures(tmp_path):
