@@ -459,6 +459,28 @@ def _policy_stats(environment_dim: int):
     return PolicyStats(unit, unit, env if environment_dim else None)
 
 
+def _untrained_vest_policy(tmp: Path, trained_on: bool) -> tuple[Path, list[tuple[str, str]]]:
+    """An untrained ``cpu`` keypoints policy for vests and two textured vests, in a store under ``tmp``; with
+    ``trained_on``, the policy's config names the vests as its training garments (what a DAgger round needs)."""
+    from stages.folding.demos import garment_folders
+    from stages.garments.generate import MeshSetRequest
+    from stages.learning.checkpoint import save_checkpoint
+    from stages.learning.config import PRESETS
+    from stages.learning.data import DatasetRef
+    from stages.learning.policy import DiffusionPolicy
+    from stages.texturing.generate import textured_garments
+    from storage import ArtifactStore
+
+    store = ArtifactStore(tmp / "store")
+    made = textured_garments(store, MeshSetRequest(DEFAULT_TEMPLATES_DIR / "vest.yaml", count=2, seed=1))
+    garments = garment_folders(store, made.garments.rows)
+    vest = DiffusionPolicy(PRESETS["cpu"].policy, _policy_stats(30))
+    weights = {name: p.detach().clone() for name, p in vest.named_parameters()}  # the EMA of an untrained net
+    datasets = [DatasetRef("none", "none", 0, 0, tuple(g for g, _ in garments))] if trained_on else []
+    save_checkpoint(tmp / "policy", vest, weights, PRESETS["cpu"].train, 0, datasets, {})
+    return tmp / "policy", garments
+
+
 def _ms_per_chunk(policy, obs: dict, repeats: int) -> float:
     import torch
 
@@ -481,15 +503,10 @@ def bench_policy(rollouts: int = 4, workers: int = 2) -> dict:
     stalls, so each runs to the 300-step cut-off: the worst case, start-up included."""
     import torch
 
-    from stages.folding.demos import garment_folders
-    from stages.garments.generate import MeshSetRequest
-    from stages.learning.checkpoint import save_checkpoint
     from stages.learning.config import PRESETS
     from stages.learning.evaluate import EvaluationRequest, evaluate_policy
     from stages.learning.policy import DiffusionPolicy
     from stages.simulation.action import ACTION_DIM
-    from stages.texturing.generate import textured_garments
-    from storage import ArtifactStore
 
     keypoints = DiffusionPolicy(PRESETS["cpu"].policy, _policy_stats(42)).eval()
     image = DiffusionPolicy(PRESETS["paper"].policy, _policy_stats(0)).eval()
@@ -511,14 +528,8 @@ def bench_policy(rollouts: int = 4, workers: int = 2) -> dict:
         on_gpu = {k: v.cuda() for k, v in img_obs.items()}
         out["ms_per_chunk_image_cuda"] = _ms_per_chunk(image.cuda(), on_gpu, 10)
     with tempfile.TemporaryDirectory() as tmp:
-        store = ArtifactStore(Path(tmp) / "store")
-        made = textured_garments(store, MeshSetRequest(DEFAULT_TEMPLATES_DIR / "vest.yaml", count=2, seed=1))
-        vest = DiffusionPolicy(PRESETS["cpu"].policy, _policy_stats(30))
-        train = PRESETS["cpu"].train
-        weights = {name: p.detach().clone() for name, p in vest.named_parameters()}  # the EMA of an untrained net
-        save_checkpoint(Path(tmp) / "policy", vest, weights, train, 0, [], {})
-        request = EvaluationRequest(Path(tmp) / "policy", garment_folders(store, made.garments.rows), rollouts,
-                                    workers=workers)  # fmt: skip
+        policy_dir, garments = _untrained_vest_policy(Path(tmp), trained_on=False)
+        request = EvaluationRequest(policy_dir, garments, rollouts, workers=workers)
         summary = evaluate_policy(request, Path(tmp) / "evaluation")
     out |= {
         "rollouts_per_hour": summary.rollouts_per_hour, "rollouts": rollouts, "workers": workers,
@@ -527,6 +538,28 @@ def bench_policy(rollouts: int = 4, workers: int = 2) -> dict:
         "machine": _machine(),
     }  # fmt: skip
     return out
+
+
+@_probed
+def bench_dagger(rollouts: int = 4, workers: int = 2) -> dict:
+    """KG-DAgger rollouts on this machine: ``rollouts`` vest rollouts of an untrained ``cpu`` policy with the
+    monitor and the expert's recoveries on ``workers`` processes (start-up, mesh_gt and, for kept episodes,
+    rendering and encoding included), beside ``rollouts`` scripted perfect demonstrations of the same garments.
+    An untrained policy never stalls and rarely folds: each rollout runs to the cut-off, the worst case."""
+    from stages.folding.demos import DemoRequest, generate_demonstrations
+    from stages.learning.dagger import DaggerRoundRequest, run_dagger_round
+
+    with tempfile.TemporaryDirectory() as tmp:
+        policy_dir, garments = _untrained_vest_policy(Path(tmp), trained_on=True)
+        dagger = run_dagger_round(Path(tmp) / "round", DaggerRoundRequest(policy_dir, garments, rollouts,
+                                                                          workers=workers))  # fmt: skip
+        demos = generate_demonstrations(Path(tmp) / "demos", DemoRequest(garments, rollouts, workers=workers))
+    return {
+        "benchmark": "dagger", "dagger_rollouts_per_hour": 3600 * dagger.attempted / dagger.seconds,
+        "scripted_demos_per_hour": 3600 * demos.attempted / demos.seconds, "rollouts": rollouts, "workers": workers,
+        "dagger_kept": dagger.kept, "failed_grasps_recovered": dagger.failures_recovered,
+        "mean_dagger_steps": float(np.mean([o["length"] for o in dagger.outcomes])), "machine": _machine(),
+    }  # fmt: skip
 
 
 @_probed
@@ -582,8 +615,76 @@ def bench_train(steps: int = 5) -> dict:
     return out
 
 
+@_probed
+def bench_keypoints(images: int = 96, workers: int = 2, steps: int = 3, repeats: int = 5) -> dict:
+    """The keypoint experiment's costs. ``images_per_second``: a COCO dataset of 480x720 images from two textured
+    t-shirts with ``workers`` spawned processes, everything included (worker start-up, the simulated drop, drags,
+    flip and folds, renders, labels, JPEG/PNG files, annotations.json). ``ms_per_image``: detector inference (the
+    input prepared from the image, the network, the peaks) per preset at its input size, 256x256 for ``paper``.
+    ``samples_per_second``: whole training steps (augmentation and loader included) per preset, at most 4
+    samples a step for ``paper`` on a CPU."""
+    import torch
+
+    from stages.garments.generate import MeshSetRequest
+    from stages.keypoints.coco import ANNOTATIONS, read_coco
+    from stages.keypoints.config import PRESETS
+    from stages.keypoints.data import KeypointFolders
+    from stages.keypoints.dataset import DatasetRequest, make_keypoint_dataset
+    from stages.keypoints.evaluate import predict
+    from stages.keypoints.model import HeatmapUNet
+    from stages.keypoints.train import heatmap_loss, pick_device
+    from stages.texturing.generate import textured_garments
+    from storage import ArtifactStore
+
+    device = pick_device("auto")
+    out = {"benchmark": "keypoints", "device": str(device), "threads": torch.get_num_threads(), "presets": {}}
+    with tempfile.TemporaryDirectory() as tmp:
+        store = ArtifactStore(Path(tmp) / "store")
+        made = textured_garments(store, MeshSetRequest(DEFAULT_TEMPLATES_DIR / "tshirt_short.yaml", count=2))
+        folders = [(r["id"], str(store.local_path(r["path"]))) for r in made.garments.rows]
+        data = Path(tmp) / "data"
+        summary = make_keypoint_dataset(data, DatasetRequest(folders, images, workers=workers))
+        out |= {"images_per_second": summary.images_per_second, "images": summary.images, "workers": workers,
+                "image": "720x480", "sim_seconds_per_image": summary.sim_seconds / summary.images,
+                "render_seconds_per_image": summary.render_seconds / summary.images,
+                "target_images_per_second": 5}  # fmt: skip
+        labels = read_coco(data / ANNOTATIONS)
+        for name, preset in PRESETS.items():
+            model = HeatmapUNet(preset.detector, len(labels[0].names)).to(device)
+            model.eval()
+            times = []
+            for label in labels[: repeats + 1]:  # the first warms up
+                t0 = time.perf_counter()
+                predict(model, label, data, str(device))
+                times.append(time.perf_counter() - t0)
+            batch = min(preset.train.batch_size, 4) if name == "paper" and device.type == "cpu" else \
+                preset.train.batch_size  # fmt: skip
+            loader = torch.utils.data.DataLoader(KeypointFolders([data], preset.detector, preset.train.augment),
+                                                 batch_size=batch, shuffle=True)  # fmt: skip
+            optimizer = torch.optim.AdamW(model.parameters(), lr=preset.train.learning_rate)
+            model.train()
+            step_s, batches = [], iter(loader)
+            for i in range(steps + 1):
+                t0 = time.perf_counter()
+                x, y = next(batches)
+                loss = heatmap_loss(model(x.to(device)), y.to(device))
+                optimizer.zero_grad()
+                loss.backward()
+                optimizer.step()
+                if i:
+                    step_s.append(time.perf_counter() - t0)
+            out["presets"][name] = {
+                "input_px": preset.detector.input_px, "encoder": preset.detector.encoder,
+                "ms_per_image": 1000 * float(np.median(times[1:])), "samples_per_second": batch * steps / sum(step_s),
+                "batch_size": batch, "parameters_m": sum(p.numel() for p in model.parameters()) / 1e6,
+            }  # fmt: skip
+    out["detector_ms_per_image_256"] = out["presets"]["paper"]["ms_per_image"]
+    out["machine"] = _machine()
+    return out
+
+
 BENCHMARKS: dict[str, Callable[..., dict | list[dict]]] = {
     "meshes": bench_meshes, "sim": bench_sim, "render": bench_render, "garments": bench_garments,
     "paint": bench_paint, "demos": bench_demos, "ik": bench_ik, "writer": bench_writer, "policy": bench_policy,
-    "train": bench_train,
+    "train": bench_train, "keypoints": bench_keypoints, "dagger": bench_dagger,
 }  # fmt: skip
