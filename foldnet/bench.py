@@ -497,7 +497,8 @@ def _ms_per_chunk(policy, obs: dict, repeats: int) -> float:
 @_probed
 def bench_policy(rollouts: int = 4, workers: int = 2) -> dict:
     """Policy inference and closed-loop evaluation speed. ``ms_per_chunk_*``: one action chunk (DDIM with the
-    preset's steps, batch 1, one thread as in the rollout workers, and all threads): the ``cpu`` keypoints policy
+    preset's steps, batch 1; one thread with the denoiser on ONNX Runtime as in the rollout workers, ``_torch``
+    the same in PyTorch, ``_all_threads`` PyTorch on every thread): the ``cpu`` keypoints policy
     (a t-shirt's 42 keypoint numbers) and the ``paper`` image policy (2 frames at 224x224). ``rollouts_per_hour``:
     ``rollouts`` vest rollouts of an untrained ``cpu`` policy on ``workers`` processes; an untrained policy never
     stalls, so each runs to the 300-step cut-off: the worst case, start-up included."""
@@ -505,6 +506,7 @@ def bench_policy(rollouts: int = 4, workers: int = 2) -> dict:
 
     from stages.learning.config import PRESETS
     from stages.learning.evaluate import EvaluationRequest, evaluate_policy
+    from stages.learning.onnx import on_onnx_runtime
     from stages.learning.policy import DiffusionPolicy
     from stages.simulation.action import ACTION_DIM
 
@@ -517,9 +519,12 @@ def bench_policy(rollouts: int = 4, workers: int = 2) -> dict:
     out["ms_per_chunk_keypoints_all_threads"] = _ms_per_chunk(keypoints, kp_obs, 20)
     out["ms_per_chunk_image_all_threads"] = _ms_per_chunk(image, img_obs, 3)
     torch.set_num_threads(1)
-    try:
-        out["ms_per_chunk_keypoints"] = _ms_per_chunk(keypoints, kp_obs, 20)
-        out["ms_per_chunk_image"] = _ms_per_chunk(image, img_obs, 3)
+    try:  # the rollout workers' way: one thread, the denoiser on ONNX Runtime; and plain PyTorch
+        out["ms_per_chunk_keypoints_torch"] = _ms_per_chunk(keypoints, kp_obs, 20)
+        out["ms_per_chunk_image_torch"] = _ms_per_chunk(image, img_obs, 3)
+        out["ms_per_chunk_keypoints"] = _ms_per_chunk(on_onnx_runtime(keypoints), kp_obs, 20)
+        out["ms_per_chunk_image"] = _ms_per_chunk(on_onnx_runtime(image), img_obs, 3)
+        keypoints.denoiser = image.denoiser = None
     finally:
         torch.set_num_threads(threads)
     if torch.cuda.is_available():

@@ -34,6 +34,7 @@ from stages.simulation.action import GRIPPERS, make_action, parse_action, state_
 from stages.simulation.env import Observation, ResetOptions
 
 from .checkpoint import load_policy, read_config, training_garments
+from .onnx import on_onnx_runtime
 from .policy import DiffusionPolicy
 
 Ending = str  # "stalled" | "max_steps" | "diverged"
@@ -153,8 +154,8 @@ class RolloutContext:
         self.renderers: dict[tuple[int, int], list] = {}  # image size -> [renderer, garment folder it shows]
 
     def policy(self, folder: str) -> DiffusionPolicy:
-        if folder not in self.policies:
-            self.policies[folder] = load_policy(folder)
+        if folder not in self.policies:  # batch-1 chunks on one core: ONNX Runtime's denoiser (see .onnx)
+            self.policies[folder] = on_onnx_runtime(load_policy(folder))
         return self.policies[folder]
 
     @property

@@ -69,6 +69,7 @@ class DiffusionPolicy(nn.Module):
                                       config.step_embed_dim)  # fmt: skip
         schedule = dict(num_train_timesteps=config.train_timesteps, beta_schedule=config.beta_schedule,
                         clip_sample=True, prediction_type="epsilon")  # fmt: skip
+        self.denoiser = None  # inference's U-Net when not the module itself (see stages.learning.onnx)
         self.train_scheduler = DDPMScheduler(**schedule)
         self.inference_scheduler = DDIMScheduler(**schedule)
 
@@ -108,8 +109,9 @@ class DiffusionPolicy(nn.Module):
         x = torch.randn(shape, generator=generator, device=cond.device)
         scheduler = self.inference_scheduler
         scheduler.set_timesteps(self.config.inference_steps)
+        denoise = self.denoiser or self.unet
         for t in scheduler.timesteps:
-            x = scheduler.step(self.unet(x, t.reshape(1).to(cond.device), cond), t, x).prev_sample
+            x = scheduler.step(denoise(x, t.reshape(1).to(cond.device), cond), t, x).prev_sample
         actions = self.action_norm.inverse(x)
         grips = list(BINARY_DIMS)
         actions[..., grips] = (actions[..., grips] >= 0.5).float()

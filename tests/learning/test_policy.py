@@ -147,3 +147,20 @@ def test_image_mode_trains_from_the_head_camera_video_through_a_frame_cache(tmp_
     batch = WindowSampler(data, policy.config).batch(np.array([0, 9]))
     assert batch["image"].shape == (2, 2, 3, 32, 32) and batch["image"].dtype == torch.uint8
     assert policy.sample_chunk(batch).shape == (2, tiny.policy.horizon, ACTION_DIM)
+
+
+def test_the_onnx_runtime_denoiser_samples_the_same_chunks(tmp_path):
+    """Rollouts denoise on ONNX Runtime: the same chunks as PyTorch's (to float rounding), at any batch size."""
+    from stages.learning.onnx import on_onnx_runtime
+
+    dataset = synthetic_dataset(tmp_path / "d")
+    tiny = PRESETS["tiny"]
+    train_policy([dataset], tiny.policy, tiny.train.model_copy(update={"steps": 3}), tmp_path / "p", progress=False)
+    policy = load_policy(tmp_path / "p")
+    obs = {"state": torch.rand(2, 2, ACTION_DIM), "environment_state": torch.rand(2, 2, 12)}
+    plain = policy.sample_chunk(obs, torch.Generator().manual_seed(3))
+    fast = on_onnx_runtime(policy).sample_chunk(obs, torch.Generator().manual_seed(3))
+    assert policy.denoiser is not None and fast.shape == plain.shape == (2, 16, ACTION_DIM)
+    np.testing.assert_allclose(fast.numpy(), plain.numpy(), atol=1e-4)
+    assert not torch.equal(policy.sample_chunk(obs, torch.Generator().manual_seed(4)), fast)  # it does sample
+    assert not any(k.startswith("denoiser") for k in policy.state_dict())  # not part of the weights
