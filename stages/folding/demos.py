@@ -26,7 +26,7 @@ from stages.simulation.env import ResetOptions
 from stages.texturing.export import load_texture
 from storage import ArtifactStore, artifact_id, canonical_json, content_hash
 
-from .episode import DEMO_SIM, EpisodeConfig, Mode, ReferenceFolds, fold_score, run_episode
+from .episode import DEMO_SIM, Episode, EpisodeConfig, Mode, ReferenceFolds, fold_score, run_episode
 from .expert import NoiseConfig
 from .metric import FoldMetricConfig
 from .observation import ENVIRONMENT_STATE_KEY, environment_state_feature
@@ -141,18 +141,31 @@ def demo_worker(task: EpisodeTask) -> EpisodeOutcome:
     if success:
         renderer = ctx.renderer(cfg.width_px, cfg.height_px)
         renderer.set_garment(garment, load_texture(task.garment_dir))
-        video = np.stack([renderer.render(v, g, depth=False, mask=False).rgb for v, g in frames])
-        joints, ik_failures = joint_angles(ctx.ik, episode.states)
-        columns = {
-            "observation.state": episode.states, ENVIRONMENT_STATE_KEY: episode.environment_states,
-            "action": episode.actions, "weight": episode.weights,
-            "stage": episode.stages, "mode": episode.mode, "garment_id": task.garment_id, "joint_angles": joints,
-        }  # fmt: skip
-        prepared = task.format.prepare(columns, {VIDEO_KEY: video}, task_text(garment.category, episode.strategy))
+        prepared, ik_failures = encode_episode(task, episode, garment, renderer, ctx.ik, frames)
+    return episode_outcome(task, episode, garment, success, distance, prepared, ik_failures, start)
+
+
+def encode_episode(task, episode: Episode, garment, renderer: Renderer, ik: BimanualIK, frames: list,
+                   extra_columns: dict | None = None, metadata: dict | None = None) -> tuple[PreparedEpisode, int]:
+    """A kept episode rendered from its recorded ``frames`` (vertices, gripper poses), with joint angles, checked
+    and encoded for the writer (``task.format``); and the number of steps the IK could not reach."""
+    video = np.stack([renderer.render(v, g, depth=False, mask=False).rgb for v, g in frames])
+    joints, unreached = joint_angles(ik, episode.states)
+    columns = {
+        "observation.state": episode.states, ENVIRONMENT_STATE_KEY: episode.environment_states,
+        "action": episode.actions, "weight": episode.weights,
+        "stage": episode.stages, "mode": episode.mode, "garment_id": task.garment_id, "joint_angles": joints,
+    } | (extra_columns or {})  # fmt: skip
+    task_name = task_text(garment.category, episode.strategy)
+    return task.format.prepare(columns, {VIDEO_KEY: video}, task_name, metadata), unreached
+
+
+def episode_outcome(task, episode: Episode, garment, success: bool, distance_m: float,
+                    prepared: PreparedEpisode | None, ik_failures: int, started_s: float) -> EpisodeOutcome:  # fmt: skip
     return EpisodeOutcome(
-        task=task, success=success, distance_m=distance, length=episode.length, failures=episode.failures,
+        task=task, success=success, distance_m=distance_m, length=episode.length, failures=episode.failures,
         flipped=episode.flipped, completed=episode.completed, ik_failures=ik_failures, prepared=prepared,
-        seconds=time.perf_counter() - start, template=garment.template, category=garment.category,
+        seconds=time.perf_counter() - started_s, template=garment.template, category=garment.category,
         strategy=episode.strategy,
     )  # fmt: skip
 

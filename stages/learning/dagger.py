@@ -27,31 +27,19 @@ import numpy as np
 from pydantic_core import to_jsonable_python
 
 from stages.folding.demos import (
-    ENVIRONMENT_STATE_KEY,
-    VIDEO_KEY,
     DemoSummary,
     EpisodeBatch,
     EpisodeOutcome,
     Provenance,
     dataset_features,
+    encode_episode,
+    episode_outcome,
     episode_seed,
     garments_category,
-    joint_angles,
     open_dataset,
     record_episodes,
-    task_text,
 )  # fmt: skip
-from stages.folding.episode import (
-    BAD,
-    CORRECT,
-    DEMO_SIM,
-    RECOVERY,
-    RESUMED,
-    UNNOTICED,
-    Episode,
-    diverged,
-    fold_score,
-)  # fmt: skip
+from stages.folding.episode import BAD, CORRECT, DEMO_SIM, RECOVERY, RESUMED, UNNOTICED, Episode, diverged, fold_score
 from stages.folding.expert import FoldingExpert, waypoint_action
 from stages.folding.monitor import GraspMonitor
 from stages.folding.observation import environment_state, environment_state_names
@@ -304,21 +292,9 @@ def dagger_worker(task: DaggerTask) -> EpisodeOutcome:
     prepared, ik_failures = None, 0
     if success:
         renderer = ctx.renderer(garment, task.garment_dir, size)
-        video = np.stack([renderer.render(v, g, depth=False, mask=False).rgb for v, g in frames])
-        joints, ik_failures = joint_angles(ctx.ik, episode.states)
-        columns = {
-            "observation.state": episode.states, ENVIRONMENT_STATE_KEY: episode.environment_states,
-            "action": episode.actions, "weight": episode.weights, "stage": episode.stages, "mode": episode.mode,
-            "garment_id": task.garment_id, "joint_angles": joints, "actor": run.actors,
-        }  # fmt: skip
-        prepared = task.format.prepare(columns, {VIDEO_KEY: video}, task_text(garment.category, episode.strategy),
-                                       {ROUND_KEY: task.round_index})  # fmt: skip
-    return EpisodeOutcome(
-        task=task, success=success, distance_m=distance, length=episode.length, failures=episode.failures,
-        flipped=episode.flipped, completed=episode.completed, ik_failures=ik_failures, prepared=prepared,
-        seconds=time.perf_counter() - start, template=garment.template, category=garment.category,
-        strategy=episode.strategy,
-    )  # fmt: skip
+        prepared, ik_failures = encode_episode(task, episode, garment, renderer, ctx.ik, frames,
+                                               {"actor": run.actors}, {ROUND_KEY: task.round_index})  # fmt: skip
+    return episode_outcome(task, episode, garment, success, distance, prepared, ik_failures, start)
 
 
 def round_features(width_px: int, height_px: int, category: str) -> dict:
