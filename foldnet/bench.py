@@ -620,16 +620,17 @@ def bench_train(steps: int = 5) -> dict:
     return out
 
 
-@_probed
 def bench_keypoints(images: int = 96, workers: int = 2, steps: int = 3, repeats: int = 5) -> dict:
     """The keypoint experiment's costs. ``images_per_second``: a COCO dataset of 480x720 images from two textured
     t-shirts with ``workers`` spawned processes, everything included (worker start-up, the simulated drop, drags,
     flip and folds, renders, labels, JPEG/PNG files, annotations.json). ``ms_per_image``: detector inference (the
     input prepared from the image, the network, the peaks) per preset at its input size, 256x256 for ``paper``.
     ``samples_per_second``: whole training steps (augmentation and loader included) per preset, at most 4
-    samples a step for ``paper`` on a CPU."""
+    samples a step for ``paper`` on a CPU. Probed by hand, not by ``_probed``: torch must be imported before the
+    probe starts Taichi (importing it afterwards hung here)."""
     import torch
 
+    before = host_probe_ns()
     from stages.garments.generate import MeshSetRequest
     from stages.keypoints.coco import ANNOTATIONS, read_coco
     from stages.keypoints.config import PRESETS
@@ -684,8 +685,7 @@ def bench_keypoints(images: int = 96, workers: int = 2, steps: int = 3, repeats:
                 "batch_size": batch, "parameters_m": sum(p.numel() for p in model.parameters()) / 1e6,
             }  # fmt: skip
     out["detector_ms_per_image_256"] = out["presets"]["paper"]["ms_per_image"]
-    out["machine"] = _machine()
-    return out
+    return out | {"machine": _machine(), "host_probe_ns": [before, host_probe_ns()]}
 
 
 BENCHMARKS: dict[str, Callable[..., dict | list[dict]]] = {
