@@ -59,7 +59,8 @@ def test_reading_refuses_unknown_keypoint_names(tmp_path):
 
 @pytest.fixture(scope="module")
 def shirt():
-    mesh = synthesize_mesh(load_template(DEFAULT_TEMPLATES_DIR / "tshirt_short.yaml"), 0, MeshConfig(edge_length_m=0.03))
+    template = load_template(DEFAULT_TEMPLATES_DIR / "tshirt_short.yaml")
+    mesh = synthesize_mesh(template, 0, MeshConfig(edge_length_m=0.03))
     flat = mesh.vertices - mesh.vertices.mean(axis=0) * (1, 1, 0)
     flat[:, 2] = np.clip(flat[:, 2], -0.002, 0.002) + 0.003  # two layers 4 mm apart, on the table
     return mesh, flat
