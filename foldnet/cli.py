@@ -548,7 +548,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     from foldnet.keypoints_cli import add_keypoints_parser
 
-    add_keypoints_parser(sub)
+    add_keypoints_parser(sub, _template_path, _size)
     return parser
 
 

@@ -8,7 +8,6 @@ from pathlib import Path
 
 
 def cmd_dataset(args: argparse.Namespace) -> int:
-    from foldnet.cli import _size, _template_path
     from stages.garments.template import load_template
     from stages.keypoints.artifacts import judged_garments
     from stages.keypoints.coco import template_skeleton
@@ -18,9 +17,9 @@ def cmd_dataset(args: argparse.Namespace) -> int:
     from storage import ArtifactStore, resolve_data_root
 
     store = ArtifactStore(resolve_data_root(args.data))
-    path = _template_path(args.template)
+    path = args.template_path(args.template)
     rows = judged_garments(store, path, args.garments, args.seed, args.judge, args.edge_length)
-    width, height = _size(args.size)
+    width, height = args.image_size(args.size)
     capture = CaptureConfig(width_px=width, height_px=height)
     request = DatasetRequest([(r["id"], str(store.local_path(r["path"]))) for r in rows], args.count, capture,
                              args.seed, args.workers, template_skeleton(load_template(path)))  # fmt: skip
@@ -73,8 +72,10 @@ def cmd_view(args: argparse.Namespace) -> int:
     return 0
 
 
-def add_keypoints_parser(sub) -> None:
-    """Add ``keypoints`` and its sub-commands to the ``foldnet`` subparsers ``sub``."""
+def add_keypoints_parser(sub, template_path, image_size) -> None:
+    """Add ``keypoints`` and its sub-commands to the ``foldnet`` subparsers ``sub``; ``template_path`` (a name or
+    .yaml path -> the file) and ``image_size`` ("WxH" -> (w, h)) are the CLI's parsers, handed in rather than
+    imported so that this module does not import ``foldnet.cli`` back."""
     from stages.garments.mesh import MeshConfig
     from stages.keypoints.config import PRESETS, CaptureConfig
     from stages.texturing import providers
@@ -95,7 +96,7 @@ def add_keypoints_parser(sub) -> None:
     p.add_argument("--workers", type=int, default=1, help="spawned worker processes (one per core)")
     p.add_argument("--edge-length", type=float, default=MeshConfig.edge_length_m, help="mesh edge length, metres")
     p.add_argument("--out", required=True, help="the dataset folder (annotations.json, images/, masks/)")
-    p.set_defaults(func=cmd_dataset)
+    p.set_defaults(func=cmd_dataset, template_path=template_path, image_size=image_size)
 
     p = ksub.add_parser("train", help="train a heatmap U-Net on COCO keypoint folders")
     p.add_argument("--data", nargs="+", required=True, metavar="DIR", help="dataset folders (one category)")
