@@ -24,7 +24,12 @@ from stages.garments.generate import MeshSetRequest
 from stages.garments.keypoints import Category
 from stages.garments.mesh import MeshConfig
 from stages.garments.template import load_template
-from stages.learning.artifacts import PolicyRequest, evaluate_policy_artifact, train_policy_artifact
+from stages.learning.artifacts import (
+    EVALUATION_CODE_VERSION,
+    PolicyRequest,
+    evaluate_policy_artifact,
+    train_policy_artifact,
+)
 from stages.learning.checkpoint import read_config, training_garments
 from stages.learning.config import PRESETS
 from stages.learning.dagger import DAGGER_CODE_VERSION, DaggerConfig, DaggerRoundRequest, run_dagger_round
@@ -154,7 +159,7 @@ class DaggerEvaluationConfig(dg.Config):
 @dg.asset(
     partitions_def=round_partitions,
     ins={"dagger_rounds": dg.AssetIn()},
-    code_version="policy-eval-1",
+    code_version=EVALUATION_CODE_VERSION,
     group_name="learning",
     kinds={"parquet", "mp4"},
 )

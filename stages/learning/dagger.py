@@ -38,7 +38,7 @@ from stages.folding.demos import (
     garments_category,
     open_dataset,
     record_episodes,
-)  # fmt: skip
+)
 from stages.folding.episode import BAD, CORRECT, DEMO_SIM, RECOVERY, RESUMED, UNNOTICED, Episode, diverged, fold_score
 from stages.folding.expert import FoldingExpert, waypoint_action
 from stages.folding.monitor import GraspMonitor
