@@ -275,9 +275,7 @@ def cmd_dagger(args: argparse.Namespace) -> int:
     from storage import ArtifactStore, resolve_data_root
 
     store = ArtifactStore(resolve_data_root(args.data))
-    preset = PRESETS[args.preset]
-    if args.steps:
-        preset = preset.model_copy(update={"train": preset.train.model_copy(update={"steps": args.steps})})
+    preset = PRESETS[args.preset].with_train(steps=args.steps)
     try:
         request = DaggerLoopRequest([Path(d) for d in args.base], _template_garments(store, args.template),
                                     args.rounds, args.keep, preset, args.attempts_per_keep, args.fine_tune,

@@ -51,8 +51,8 @@ def policy_experiment(data: Path, out: Path, template: str = "vest", demos: int 
         dataset, DemoRequest(train_folders, demos, DemoConfig(), seed, workers), store, progress=True))  # fmt: skip
     if validate_dataset(dataset):
         raise RuntimeError(f"{dataset}: invalid dataset")
-    chosen = PRESETS[preset]
-    train = chosen.train.model_copy(update={"steps": steps} if steps else {})
+    chosen = PRESETS[preset].with_train(steps=steps)
+    train = chosen.train
     policy_dir = Path(data) / "policies" / f"{template}-{preset}-{train.steps}"
     trained = timed("train_s", lambda: train_policy([dataset], chosen.policy, train, policy_dir, resume=True,
                                                     extra={"preset": preset, "template": template}))  # fmt: skip
@@ -126,12 +126,6 @@ def demo_methods_datasets(store: ArtifactStore, work: Path, train_folders: list[
     return made
 
 
-def _arm_preset(preset: str, steps: int | None, seed: int):
-    chosen = PRESETS[preset]
-    train = chosen.train.model_copy(update={"seed": seed} | ({"steps": steps} if steps else {}))
-    return chosen.model_copy(update={"train": train})
-
-
 def _evaluate_arm(policy_dir: Path, held_out: list[tuple[str, str]], count: int, seed: int, workers: int,
                   videos: int, config: RolloutConfig) -> dict:  # fmt: skip
     """The arm's held-out evaluation (the same garments and initial-state seeds for every arm), made once."""
@@ -171,7 +165,7 @@ def demo_methods_experiment(data: Path, out: Path, template: str = "tshirt_short
     datasets = demo_methods_datasets(store, work, rows(garments, seed), trajectories, base, seed, workers)
     seconds["scripted_datasets_s"] = time.perf_counter() - started
     arms = {"perfect": [datasets["perfect-base"], datasets["perfect-rest"]], "noised": [datasets["noised"]]}
-    chosen = _arm_preset(preset, steps, seed)
+    chosen = PRESETS[preset].with_train(seed=seed, steps=steps)
     policies = {}
     for arm in ("perfect", "noised"):
         t0 = time.perf_counter()

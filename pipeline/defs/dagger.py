@@ -32,7 +32,13 @@ from stages.learning.artifacts import (
 )
 from stages.learning.checkpoint import read_config, training_garments
 from stages.learning.config import PRESETS
-from stages.learning.dagger import DAGGER_CODE_VERSION, DaggerConfig, DaggerRoundRequest, run_dagger_round
+from stages.learning.dagger import (
+    DAGGER_CODE_VERSION,
+    DaggerConfig,
+    DaggerRoundRequest,
+    round_episodes,
+    run_dagger_round,
+)
 from stages.learning.evaluate import RolloutConfig
 from stages.texturing.generate import textured_garments
 
@@ -73,10 +79,16 @@ def base_policy(store, template: str) -> dict:
     return rows[-1]
 
 
+def earlier_rounds(store, template: str, night: str) -> list[dict]:
+    """The policies of the template's rounds that finished on nights before ``night``, oldest first (a failed
+    round left no policy row)."""
+    return [r for r in round_policies(store, template) if json.loads(r["params_json"])["night"] < night]
+
+
 def parent_policy(store, template: str, night: str) -> dict:
     """The policy a round rolls out: the newest from a round of an earlier night that finished (a failed round
-    left no policy row, so it is not built upon), else M_0."""
-    earlier = [r for r in round_policies(store, template) if json.loads(r["params_json"])["night"] < night]
+    is not built upon), else M_0."""
+    earlier = earlier_rounds(store, template, night)
     return earlier[-1] if earlier else base_policy(store, template)
 
 
@@ -109,8 +121,7 @@ def dagger_rounds(context: dg.AssetExecutionContext, config: DaggerRoundConfig, 
     template, night = keys["template"], keys["night"]
     artifact_store = store.store()
     parent = parent_policy(artifact_store, template, night)
-    round_index = len([r for r in round_policies(artifact_store, template)
-                       if json.loads(r["params_json"])["night"] < night]) + 1  # fmt: skip
+    round_index = len(earlier_rounds(artifact_store, template, night)) + 1
     known = {r["id"]: str(artifact_store.local_path(r["path"]))
              for r in artifact_store.manifest("garments").read({"template_name": template}).to_pylist()}  # fmt: skip
     garments = [(g, known[g]) for g in sorted(training_garments(parent["path"])) if g in known]
@@ -127,18 +138,17 @@ def dagger_rounds(context: dg.AssetExecutionContext, config: DaggerRoundConfig, 
         "round_success_rate": round(summary.success_rate, 3), "failed_grasps_recovered": summary.failures_recovered,
         "dataset": dg.MetadataValue.path(str(root)),
     }  # fmt: skip
-    if not (root / "meta" / "info.json").is_file():  # nothing to learn from: the parent stays the current policy
+    if not round_episodes(root):  # nothing to learn from: the parent stays the current policy
         context.log.warning(f"round {round_index} of {template} kept no episode in {summary.attempted} rollouts of "
                             f"{parent['id']}; no new policy")  # fmt: skip
         return versioned_output([parent["id"]], parent["id"], metadata | {"new_policy": False})
     datasets = [d["root"] for d in read_config(parent["path"])["datasets"]]
     datasets = [*dict.fromkeys([*datasets, str(root)])]  # the parent's data (base + earlier rounds) and this round
-    preset = PRESETS[config.preset]
-    train = preset.train.model_copy(update=({"steps": config.steps} if config.steps else {})
-                                    | ({"init_from": parent["path"]} if config.fine_tune else {}))  # fmt: skip
+    preset = PRESETS[config.preset].with_train(steps=config.steps,
+                                               init_from=parent["path"] if config.fine_tune else None)  # fmt: skip
     category = Category(load_template(templates.path(template)).category).value
     row = train_policy_artifact(artifact_store, PolicyRequest(
-        template, category, config.preset, preset.model_copy(update={"train": train}), ("kg_dagger",),
+        template, category, config.preset, preset, ("kg_dagger",),
         tuple(datasets), {"dagger_round": round_index, "night": night, "rolled_out": parent["id"]},
     ), template, context.run.run_id, progress=sys.stderr.isatty())  # fmt: skip
     metadata |= {"new_policy": True, "policy": dg.MetadataValue.path(row["path"]), "episodes_trained_on": row["episodes"]}

@@ -52,11 +52,9 @@ def policies(context: dg.AssetExecutionContext, config: PolicyConfig, store: Sto
     weights + EMA, config, normalisation, loss curve. Parents: the episodes it trained on."""
     if config.preset not in PRESETS:
         raise ValueError(f"preset {config.preset!r}: one of {', '.join(PRESETS)}")
-    preset = PRESETS[config.preset]
-    train = preset.train.model_copy(update={"seed": config.seed} | ({"steps": config.steps} if config.steps else {}))
+    chosen = PRESETS[config.preset].with_train(seed=config.seed, steps=config.steps)
     template = context.partition_key
     category = load_template(templates.path(template)).category
-    chosen = preset.model_copy(update={"train": train})
     request = PolicyRequest(template, Category(category).value, config.preset, chosen, tuple(config.modes))
     row = train_policy_artifact(store.store(), request, context.partition_key, context.run.run_id,
                                 progress=sys.stderr.isatty())  # fmt: skip

@@ -73,6 +73,11 @@ class Preset(BaseModel):
     policy: PolicyConfig
     train: TrainConfig
 
+    def with_train(self, **changes) -> Preset:
+        """This preset with some training settings changed (a None keeps the preset's), validated."""
+        given = {k: v for k, v in changes.items() if v is not None}
+        return self.model_copy(update={"train": TrainConfig.model_validate(self.train.model_dump() | given)})
+
 
 PRESETS: dict[str, Preset] = {
     # seconds on a CPU: for tests and a first look; folds nothing

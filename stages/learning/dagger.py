@@ -17,6 +17,7 @@ actor that chose each one (``policy`` or ``expert``); only successful episodes a
 from __future__ import annotations
 
 import hashlib
+import json
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -47,12 +48,12 @@ from stages.folding.plans import PARK_M, MotionConfig, assign_grippers
 from stages.garments.io import load_garment
 from stages.garments.keypoints import DETECTOR_CHANNELS, Category
 from stages.garments.mesh import GarmentMesh
-from stages.simulation.action import ACTION_DIM, GRIPPERS, STATE_DIM, Z_DIMS, make_action, parse_action, state_of
+from stages.simulation.action import ACTION_DIM, GRIPPERS, STATE_DIM, Z_DIMS, make_action, state_of
 from stages.simulation.env import ClothEnv, Observation
 from storage import ArtifactStore, artifact_id
 
 from .checkpoint import WEIGHTS, training_garments
-from .evaluate import PolicyRunner, RolloutConfig, gripper_poses, rollout_context
+from .evaluate import PolicyRunner, RolloutConfig, gripper_poses, rollout_context, target_step_m
 
 POLICY, EXPERT = "policy", "expert"
 DAGGER_STAGE = "learning.dagger_rounds"
@@ -182,9 +183,7 @@ def run_dagger_episode(env: ClothEnv, garment: GarmentMesh, seed: int, actor: Ac
         else:
             action = actor.act(obs)
             if previous is not None:
-                moved = max(float(np.linalg.norm(parse_action(action)[g][0] - parse_action(previous)[g][0]))
-                            for g in GRIPPERS)  # fmt: skip
-                still = still + 1 if moved < cfg.stall_m else 0
+                still = still + 1 if target_step_m(action, previous) < cfg.stall_m else 0
             previous = action
             execute(action, label, POLICY)
             for g in GRIPPERS:
@@ -300,6 +299,12 @@ def dagger_worker(task: DaggerTask) -> EpisodeOutcome:
 def round_features(width_px: int, height_px: int, category: str) -> dict:
     """A round dataset's columns: the demonstrations' plus who chose each step."""
     return dataset_features(width_px, height_px, category) | {"actor": ACTOR_FEATURE}
+
+
+def round_episodes(root: Path) -> int:
+    """Episodes a round's dataset holds (0 where it kept none: the writer commits its meta with the first)."""
+    info = Path(root) / "meta" / "info.json"
+    return json.loads(info.read_text())["total_episodes"] if info.is_file() else 0
 
 
 def policy_fingerprint(policy_dir: Path | str) -> str:

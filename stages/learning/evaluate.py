@@ -200,9 +200,11 @@ def gripper_poses(obs: Observation) -> list:
     return [GripperPose(tuple(obs.grippers[g].position), obs.grippers[g].closed) for g in GRIPPERS]
 
 
-def _targets(action: np.ndarray) -> list[np.ndarray]:
-    parsed = parse_action(action)
-    return [parsed[g][0] for g in GRIPPERS]
+def target_step_m(action: np.ndarray, previous: np.ndarray) -> float:
+    """How far an action moves the grippers' targets from the previous one (the farther gripper, metres): what
+    the stall rule compares with ``stall_m``."""
+    now, before = parse_action(action), parse_action(previous)
+    return max(float(np.linalg.norm(now[g][0] - before[g][0])) for g in GRIPPERS)
 
 
 def rollout_worker(task: RolloutTask) -> RolloutResult:
@@ -225,8 +227,7 @@ def rollout_worker(task: RolloutTask) -> RolloutResult:
             frames.append(image)
         action = runner.act(obs, image)
         if previous is not None:
-            moved = max(float(np.linalg.norm(a - b)) for a, b in zip(_targets(action), _targets(previous)))
-            still = still + 1 if moved < cfg.stall_m else 0
+            still = still + 1 if target_step_m(action, previous) < cfg.stall_m else 0
         previous = action
         obs = ctx.env.step(action)
         steps += 1

@@ -8,7 +8,6 @@ not, so an interrupted loop continues where it stopped.
 
 from __future__ import annotations
 
-import json
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -16,7 +15,7 @@ from storage import ArtifactStore
 
 from .checkpoint import CONFIG, read_config, training_garments
 from .config import Preset
-from .dagger import DaggerConfig, DaggerRoundRequest, run_dagger_round
+from .dagger import DaggerConfig, DaggerRoundRequest, round_episodes, run_dagger_round
 from .train import train_policy
 
 
@@ -26,11 +25,6 @@ def train_once(datasets: list[Path], preset: Preset, out: Path, extra: dict | No
     if not (out / CONFIG).is_file() or read_config(out)["step"] < preset.train.steps:
         train_policy(datasets, preset.policy, preset.train, out, resume=True, progress=progress, extra=extra)
     return out
-
-
-def _episodes(root: Path) -> int:
-    info = root / "meta" / "info.json"
-    return json.loads(info.read_text())["total_episodes"] if info.is_file() else 0
 
 
 @dataclass(frozen=True)
@@ -69,11 +63,11 @@ def dagger_loop(work: Path, request: DaggerLoopRequest, store: ArtifactStore | N
                                            i, request.seed * 10 + 2 + i, request.workers, request.keep_per_round,
                                            request.config)  # fmt: skip
         summary = run_dagger_round(root, round_request, store, progress=progress)
-        if _episodes(root):  # a round that kept nothing adds nothing (M_i then retrains on the same data)
+        if round_episodes(root):  # a round that kept nothing adds nothing (M_i then retrains on the same data)
             datasets.append(root)
         preset = request.preset
         if request.fine_tune:
-            preset = preset.model_copy(update={"train": preset.train.model_copy(update={"init_from": str(current)})})
+            preset = preset.with_train(init_from=str(current))
         name = request.name if i == request.rounds else f"{request.name}-m{i}"
         trained = train_once(list(datasets), preset, work / "policies" / name, {"dagger_round": i}, progress)
         records.append({"round": i, "dataset": str(root), "rolled_out": str(current), "policy": str(trained),

@@ -164,3 +164,11 @@ def test_the_onnx_runtime_denoiser_samples_the_same_chunks(tmp_path):
     np.testing.assert_allclose(fast.numpy(), plain.numpy(), atol=1e-4)
     assert not torch.equal(policy.sample_chunk(obs, torch.Generator().manual_seed(4)), fast)  # it does sample
     assert not any(k.startswith("denoiser") for k in policy.state_dict())  # not part of the weights
+
+
+def test_a_preset_with_other_training_settings_keeps_the_rest_and_is_validated():
+    cpu = PRESETS["cpu"]
+    changed = cpu.with_train(steps=7, seed=None)
+    assert changed.train.steps == 7 and changed.train.seed == cpu.train.seed and changed.policy == cpu.policy
+    with pytest.raises(ValueError, match="steps"):
+        cpu.with_train(steps=0)
