@@ -20,14 +20,11 @@ from pathlib import Path
 
 import dagster as dg
 
-from stages.garments.generate import MeshSetRequest
 from stages.garments.keypoints import Category
-from stages.garments.mesh import MeshConfig
 from stages.garments.template import load_template
 from stages.learning.artifacts import (
     EVALUATION_CODE_VERSION,
     PolicyRequest,
-    evaluate_policy_artifact,
     train_policy_artifact,
 )
 from stages.learning.checkpoint import read_config, training_garments
@@ -40,10 +37,9 @@ from stages.learning.dagger import (
     run_dagger_round,
 )
 from stages.learning.evaluate import RolloutConfig
-from stages.texturing.generate import textured_garments
 
-from .learning import policies
-from .outputs import thumbnail_markdown, versioned_output
+from .learning import PolicyEvaluationConfig, evaluate_on_held_out, policies
+from .outputs import versioned_output
 from .partitions import template_partitions
 from .resources import StoreResource, TemplatesResource
 
@@ -155,17 +151,6 @@ def dagger_rounds(context: dg.AssetExecutionContext, config: DaggerRoundConfig, 
     return versioned_output([row["id"]], row["id"], metadata)
 
 
-class DaggerEvaluationConfig(dg.Config):
-    rollouts: int = 50
-    garments: int = 50  # held-out garments, the same as `policy_evaluations` makes (so rounds compare with M_0)
-    garments_seed: int = 1_000_000
-    seed: int = 0
-    workers: int = 2
-    videos: int = 4
-    max_steps: int = RolloutConfig().max_steps
-    edge_length_m: float = MeshConfig.edge_length_m
-
-
 @dg.asset(
     partitions_def=round_partitions,
     ins={"dagger_rounds": dg.AssetIn()},
@@ -173,29 +158,14 @@ class DaggerEvaluationConfig(dg.Config):
     group_name="learning",
     kinds={"parquet", "mp4"},
 )
-def dagger_evaluations(context: dg.AssetExecutionContext, config: DaggerEvaluationConfig, store: StoreResource,
+def dagger_evaluations(context: dg.AssetExecutionContext, config: PolicyEvaluationConfig, store: StoreResource,
                        templates: TemplatesResource, dagger_rounds: list):  # fmt: skip
     """The round's policy on held-out garments: its success rate (plotted across rounds in the UI) and interval."""
     template = context.partition_key.keys_by_dimension["template"]
     artifact_store = store.store()
     policy_row = artifact_store.manifest("policies").rows(dagger_rounds)[0]
-    meshes = MeshSetRequest(templates.path(template), count=config.garments, seed=config.garments_seed,
-                            config=MeshConfig(edge_length_m=config.edge_length_m), partition=template,
-                            run_id=context.run.run_id)  # fmt: skip
-    made = textured_garments(artifact_store, meshes)
-    row = evaluate_policy_artifact(artifact_store, policy_row, made.garments.rows, config.rollouts, config.seed,
-                                   config.workers, config.videos, RolloutConfig(max_steps=config.max_steps),
-                                   partition=template, run_id=context.run.run_id,
-                                   progress=sys.stderr.isatty())  # fmt: skip
-    metadata = {
-        "round": json.loads(policy_row["params_json"]).get("dagger_round", 0),  # 0: M_0 (no round kept anything)
-        "success_rate": dg.MetadataValue.float(round(row["success_rate"], 3)),
-        "success_95": f"{row['success_low_95']:.0%}-{row['success_high_95']:.0%}", "rollouts": row["rollouts"],
-        "failed_grasps": row["failed_grasps"], "evaluation": dg.MetadataValue.path(row["path"]),
-    }  # fmt: skip
-    with open(f"{row['path']}/summary.png", "rb") as f:
-        metadata["summary"] = dg.MetadataValue.md(thumbnail_markdown(f.read(), width_px=700))
-    return versioned_output([row["id"]], row["id"], metadata)
+    round_index = json.loads(policy_row["params_json"]).get("dagger_round", 0)  # 0: M_0 (no round kept anything)
+    return evaluate_on_held_out(context, config, artifact_store, templates, template, policy_row, round=round_index)
 
 
 nightly_round_job = dg.define_asset_job("nightly_dagger_round", selection=[dagger_rounds, dagger_evaluations])

@@ -92,20 +92,27 @@ def policy_evaluations(context: dg.AssetExecutionContext, config: PolicyEvaluati
     95 % Wilson interval, one row per rollout, videos and a summary picture."""
     artifact_store = store.store()
     policy_row = artifact_store.manifest("policies").rows(policies)[0]
-    meshes = MeshSetRequest(templates.path(context.partition_key), count=config.garments, seed=config.garments_seed,
+    return evaluate_on_held_out(context, config, artifact_store, templates, context.partition_key, policy_row)
+
+
+def evaluate_on_held_out(context: dg.AssetExecutionContext, config: PolicyEvaluationConfig, artifact_store,
+                         templates: TemplatesResource, template: str, policy_row: dict, **metadata) -> dg.Output:
+    """A ``policies`` row evaluated on the template's held-out garments: the asset output, with the success rate
+    and its interval, the rollouts and a summary picture (plus ``metadata``) as metadata."""
+    meshes = MeshSetRequest(templates.path(template), count=config.garments, seed=config.garments_seed,
                             config=MeshConfig(edge_length_m=config.edge_length_m),
-                            partition=context.partition_key, run_id=context.run.run_id)  # fmt: skip
+                            partition=template, run_id=context.run.run_id)  # fmt: skip
     made = textured_garments(artifact_store, meshes)
     rollout = RolloutConfig(max_steps=config.max_steps)
     row = evaluate_policy_artifact(artifact_store, policy_row, made.garments.rows, config.rollouts, config.seed,
-                                   config.workers, config.videos, rollout, partition=context.partition_key,
+                                   config.workers, config.videos, rollout, partition=template,
                                    run_id=context.run.run_id, progress=sys.stderr.isatty())  # fmt: skip
     lo, hi = row["success_low_95"], row["success_high_95"]
     metadata = {
         "evaluation": dg.MetadataValue.path(row["path"]), "success_rate": round(row["success_rate"], 3),
         "success_95": f"{lo:.0%}-{hi:.0%}", "rollouts": row["rollouts"], "failed_grasps": row["failed_grasps"],
         "rollouts_per_hour": round(row["rollouts_per_hour"], 1),
-    }  # fmt: skip
+    } | metadata  # fmt: skip
     with open(f"{row['path']}/summary.png", "rb") as f:
         metadata["summary"] = dg.MetadataValue.md(thumbnail_markdown(f.read(), width_px=700))
     return versioned_output([row["id"]], row["id"], metadata)
