@@ -69,13 +69,18 @@ def cmd_ui(args: argparse.Namespace) -> int:
     from pipeline.instance import prepare_dagster_home
     from storage import DATA_ENV, resolve_data_root
 
+    probe_host = "127.0.0.1" if args.host in ("0.0.0.0", "::") else args.host
     with socket.socket() as probe:
-        if probe.connect_ex(("127.0.0.1", args.port)) == 0:
+        if probe.connect_ex((probe_host, args.port)) == 0:
             raise SystemExit(f"foldnet: port {args.port} is already in use (another UI?); pass --port")
+    if args.host not in ("127.0.0.1", "localhost", "::1"):
+        # the Dagster webserver has no login: anyone who reaches the port can launch runs and read the data
+        print(f"foldnet: WARNING: the UI listens on {args.host}, beyond this machine, with no login; "
+              "put it behind an authenticating proxy or a VPN", file=sys.stderr, flush=True)  # fmt: skip
     root = resolve_data_root(args.data)
     os.environ[DATA_ENV] = root  # the code server subprocess resolves the same data root
     home = prepare_dagster_home(root)
-    print(f"Dagster UI on http://127.0.0.1:{args.port}  (instance: {home}, data: {root})", flush=True)
+    print(f"Dagster UI on http://{args.host}:{args.port}  (instance: {home}, data: {root})", flush=True)
     command = [
         sys.executable,
         "-m",
@@ -84,7 +89,7 @@ def cmd_ui(args: argparse.Namespace) -> int:
         "-m",
         "pipeline.definitions",
         "-h",
-        "127.0.0.1",
+        args.host,
         "-p",
         str(args.port),
     ]
@@ -399,6 +404,8 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("ui", help="start the Dagster UI on 127.0.0.1 with the project's persistent instance")
     _data_flag(p)
     p.add_argument("--port", type=int, default=3000)
+    p.add_argument("--host", default="127.0.0.1",
+                   help="address to listen on; anything but loopback exposes a UI without login (a warning says so)")
     p.set_defaults(func=cmd_ui)
 
     p = sub.add_parser("meshes", help="write N garments of a template into a folder, without Dagster")
