@@ -20,9 +20,12 @@ The only inconsistent state a crash can leave is that of the few milliseconds be
 ``info.json`` replace: episode files and jsonl lines one episode ahead of ``info.json``; the validator reports
 it and reopening the root repairs it.
 
-Workers: ``writer.format`` (an :class:`EpisodeFormat`, picklable) lets a worker process do the expensive part
-(checking columns, encoding videos, statistics) with ``prepare``; the writer process then only assigns indices,
-writes one small parquet file, renames the staged videos and appends the meta (``add_prepared``).
+Workers: ``writer.format`` (an :class:`EpisodeFormat`, picklable) lets a worker process (another machine's, when
+the root is a shared path) do the expensive part with ``prepare``: checking columns, encoding the videos, writing
+the columns and computing statistics. Its files are staged under ``root/.staging``; the worker hands back a small
+:class:`PreparedEpisode` (paths, lengths, statistics), never the frames. The writer process then assigns the
+indices, writes the episode's parquet file (the staged columns plus the index columns), renames the staged videos
+into place and appends the meta (``add_prepared``).
 """
 
 from __future__ import annotations
@@ -61,6 +64,7 @@ NUMERIC_DTYPES = frozenset(
 VIDEO_NAMES = ["height", "width", "channels"]
 STAT_KEYS = ("min", "max", "mean", "std", "count")
 STAGING_DIR = ".staging"
+STAGED_COLUMNS = "columns.parquet"  # an episode's non-index columns, as staged by ``prepare``
 EPISODE_FILE = re.compile(r"^episode_(\d{6})\.(parquet|mp4)$")
 
 Features = dict[str, dict[str, Any]]
@@ -150,6 +154,14 @@ def arrow_type(ft: Mapping[str, Any]) -> pa.DataType:
     return value if list(ft["shape"]) == [1] else pa.list_(value, ft["shape"][0])
 
 
+def arrow_array(values: np.ndarray, ft: Mapping[str, Any]) -> pa.Array:
+    """A column checked by ``_column`` as the Arrow array of its feature's type."""
+    type_ = arrow_type(ft)
+    if isinstance(type_, pa.FixedSizeListType):
+        return pa.FixedSizeListArray.from_arrays(pa.array(values.reshape(-1)), type=type_)
+    return pa.array(values, type=type_)
+
+
 def _hf_feature(ft: Mapping[str, Any]) -> dict[str, Any]:
     value = {"dtype": ft["dtype"], "_type": "Value"}
     return value if list(ft["shape"]) == [1] else {"feature": value, "length": ft["shape"][0], "_type": "Sequence"}
@@ -222,11 +234,12 @@ def _stats_json(stats: Mapping[str, Mapping[str, np.ndarray]]) -> dict[str, dict
 
 @dataclass
 class PreparedEpisode:
-    """An episode checked, encoded and summarised, waiting for its indices (picklable: send it to the writer)."""
+    """An episode checked, encoded and summarised, its files staged, waiting for its indices (small and
+    picklable: send it to the writer)."""
 
     task: str
     length: int
-    columns: dict[str, np.ndarray]  # non-video features, checked and cast
+    columns: Path  # staged parquet of the non-video features, checked and cast (no index columns)
     videos: dict[str, Path]  # staged MP4 files
     video_shapes: dict[str, tuple[int, int, int]]
     stats: dict[str, dict[str, np.ndarray]]
@@ -234,10 +247,11 @@ class PreparedEpisode:
     metadata: dict[str, Any] = field(default_factory=dict)  # extra keys of its meta/episodes.jsonl line
 
     def discard(self) -> None:
-        """Delete the staged video files (when the episode is not going to be added)."""
-        for path in self.videos.values():
+        """Delete the staged files (when the episode is not going to be added, or once it is)."""
+        staged = [self.columns, *self.videos.values()]
+        for path in staged:
             path.unlink(missing_ok=True)
-        for parent in {p.parent for p in self.videos.values()}:
+        for parent in {p.parent for p in staged}:
             _rmdir_quietly(parent)
 
 
@@ -274,18 +288,20 @@ class EpisodeFormat:
             shapes[key] = tuple(int(n) for n in array.shape[1:])
             stats[key] = video_stats(array)
         staged: dict[str, Path] = {}
-        if vkeys:
-            if self.staging_dir is not None:
-                Path(self.staging_dir).mkdir(parents=True, exist_ok=True)
-            folder = Path(tempfile.mkdtemp(prefix="episode-", dir=self.staging_dir))
-            try:
-                for key in vkeys:
-                    staged[key] = folder / f"{key}.mp4"
-                    encode_video(videos[key], staged[key], self.fps, self.video_codec, self.crf, self.gop)
-            except BaseException:
-                shutil.rmtree(folder, ignore_errors=True)
-                raise
-        return PreparedEpisode(task, length, columns, staged, shapes, stats, self.video_codec, dict(metadata or {}))
+        if self.staging_dir is not None:
+            Path(self.staging_dir).mkdir(parents=True, exist_ok=True)
+        folder = Path(tempfile.mkdtemp(prefix="episode-", dir=self.staging_dir))
+        try:
+            table = pa.table({name: arrow_array(columns[name], self.features[name]) for name in columns})
+            pq.write_table(table, folder / STAGED_COLUMNS)
+            for key in vkeys:
+                staged[key] = folder / f"{key}.mp4"
+                encode_video(videos[key], staged[key], self.fps, self.video_codec, self.crf, self.gop)
+        except BaseException:
+            shutil.rmtree(folder, ignore_errors=True)
+            raise
+        return PreparedEpisode(task, length, folder / STAGED_COLUMNS, staged, shapes, stats, self.video_codec,
+                               dict(metadata or {}))  # fmt: skip
 
 
 def _check_video_shape(key: str, shape: Iterable[int], declared: list[int] | None) -> None:
@@ -457,7 +473,8 @@ class LeRobotWriter:
         if episode.videos and episode.video_codec != self.video_codec:
             raise DatasetError(f"episode encoded as {episode.video_codec}, the dataset is {self.video_codec}")
         expected = {k for k, ft in self.features.items() if k not in DEFAULT_FEATURES and ft["dtype"] != "video"}
-        if set(episode.columns) != expected or set(episode.videos) != set(video_keys(self.features)):
+        if set(pq.read_schema(episode.columns).names) != expected or set(episode.videos) != set(
+                video_keys(self.features)):  # fmt: skip
             raise DatasetError("episode prepared for other features than this dataset's")
         for key, shape in episode.video_shapes.items():
             _check_video_shape(key, shape, self.features[key]["shape"])
@@ -477,7 +494,9 @@ class LeRobotWriter:
             "index": state.frames + frame_index,
             "task_index": np.full(n, task_index, dtype=np.int64),
         }
-        columns = episode.columns | index_columns
+        staged = pq.read_table(episode.columns)
+        columns = {name: staged.column(name) for name in staged.column_names} | {
+            name: arrow_array(values, self.features[name]) for name, values in index_columns.items()}
         stats = episode.stats | {k: feature_stats(v) for k, v in index_columns.items()}
         features = {k: dict(ft) for k, ft in self.features.items()}
         for key, shape in episode.video_shapes.items():
@@ -527,19 +546,14 @@ class LeRobotWriter:
             "features": features,
         }
 
-    def _write_parquet(self, path: Path, columns: Mapping[str, np.ndarray], features: Features) -> None:
+    def _write_parquet(self, path: Path, columns: Mapping[str, pa.Array | pa.ChunkedArray],
+                       features: Features) -> None:  # fmt: skip
         arrays, fields = [], []
         for name, ft in features.items():
             if ft["dtype"] == "video":
                 continue
-            type_ = arrow_type(ft)
-            values = columns[name]
-            if isinstance(type_, pa.FixedSizeListType):
-                array = pa.FixedSizeListArray.from_arrays(pa.array(values.reshape(-1)), type=type_)
-            else:
-                array = pa.array(values, type=type_)
-            arrays.append(array)
-            fields.append(pa.field(name, type_))
+            arrays.append(columns[name])
+            fields.append(pa.field(name, arrow_type(ft)))
         hf = {"info": {"features": {f.name: _hf_feature(features[f.name]) for f in fields}}}
         schema = pa.schema(fields, metadata={"huggingface": json.dumps(hf)})
         table = pa.Table.from_arrays(arrays, schema=schema)

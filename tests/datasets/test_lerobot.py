@@ -180,10 +180,16 @@ def test_av1_videos(tmp_path):
 def test_episodes_prepared_in_a_worker_are_added_by_the_writer(tmp_path):
     with LeRobotWriter(tmp_path, FPS, FEATURES, "r") as writer:
         fmt = pickle.loads(pickle.dumps(writer.format))  # as a worker process receives it
-        prepared = pickle.loads(pickle.dumps(fmt.prepare(*episode(0, 5), "t")))
-        assert all(p.is_relative_to(tmp_path / ".staging") for p in prepared.videos.values())
+        frames, videos = episode(0, 200)
+        sent = pickle.dumps(fmt.prepare(frames, videos, "t"))  # what goes back to the writer: paths and statistics
+        raw = sum(np.asarray(v).nbytes for v in frames.values() if not isinstance(v, str))
+        assert len(sent) < raw / 3 < videos[HEAD].nbytes
+        prepared = pickle.loads(sent)
+        staged = [prepared.columns, *prepared.videos.values()]
+        assert all(p.is_file() and p.is_relative_to(tmp_path / ".staging") for p in staged)
         info = writer.add_prepared(prepared)
-    assert info.length == 5 and validate_dataset(tmp_path) == []
+    assert info.length == 200 and validate_dataset(tmp_path) == []
+    np.testing.assert_array_equal(np.stack(load_episode(tmp_path, 0)[0]["action"]), frames["action"])
     assert not (tmp_path / ".staging").exists()
 
 
