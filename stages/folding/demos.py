@@ -2,8 +2,9 @@
 as a LeRobot v2.1 dataset, with one manifest row per kept episode.
 
 :func:`demo_worker` is the unit of work (one episode) that a spawned process pool here, or a distributed
-engine elsewhere, calls: it runs the episode, judges it against mesh_gt, and for a success renders nothing
-more but returns the episode encoded (video staged, stats computed) for the single writer to commit.
+engine elsewhere, calls: it runs the episode, judges it against mesh_gt, and for a success renders, encodes and
+stages the episode's files (video, columns) in the dataset's staging folder, returning only their paths and
+statistics for the single writer to commit (on a cluster the dataset root is a path every node mounts).
 Each worker process keeps one simulator, renderer and IK solver (Taichi and GL contexts are per process).
 """
 
@@ -18,6 +19,7 @@ from pydantic_core import to_jsonable_python
 from tqdm import tqdm
 
 from stages.datasets import DatasetError, EpisodeFormat, EpisodeInfo, LeRobotWriter, PreparedEpisode
+from stages.executor import POOL, Executor, fan_out
 from stages.garments.io import load_garment
 from stages.rendering import GripperPose, Renderer, Scene
 from stages.robot import JOINT_NAMES, BimanualIK
@@ -30,7 +32,6 @@ from .episode import DEMO_SIM, Episode, EpisodeConfig, Mode, ReferenceFolds, fol
 from .expert import NoiseConfig
 from .metric import FoldMetricConfig
 from .observation import ENVIRONMENT_STATE_KEY, environment_state_feature
-from .pool import fan_out
 
 # part of every episode id: bumped when the same settings simulate differently or episodes gain a column (2: collision
 # searches that estimate travel from the velocity; 3: a resting garment sleeps; both 2026-12-18; 4: the garment's
@@ -94,7 +95,7 @@ class EpisodeOutcome:
     flipped: bool
     completed: bool
     ik_failures: int  # steps whose targets the robot could not reach (recorded, not clipped)
-    prepared: PreparedEpisode | None  # encoded and staged, for successes only
+    prepared: PreparedEpisode | None  # encoded and staged (files under the dataset root), for successes only
     seconds: float
     template: str
     category: str
@@ -198,6 +199,7 @@ class DemoRequest:
     #: stop once the dataset holds this many episodes (the attempts not yet judged are not run; a later request
     #: with a higher ``keep`` takes them up): datasets of equal size across modes whose success rates differ
     keep: int | None = None
+    executor: Executor = POOL  # where the episodes run: the spawned pool, or Ray
 
     def __post_init__(self) -> None:
         if self.keep is not None and self.keep < 1:
@@ -330,8 +332,8 @@ def generate_demonstrations(
         seed = episode_seed(request.seed, i)
         aid = artifact_id("episode", [gid], params, seed, DEMOS_CODE_VERSION)
         tasks[aid] = EpisodeTask(gid, folder, seed, cfg, writer.format)
-    return record_episodes(root, writer, tasks, demo_worker, EpisodeBatch(params, request.workers, request.keep),
-                           store, progress, partition, run_id)  # fmt: skip
+    batch = EpisodeBatch(params, request.workers, request.keep, executor=request.executor)
+    return record_episodes(root, writer, tasks, demo_worker, batch, store, progress, partition, run_id)
 
 
 @dataclass(frozen=True)
@@ -342,6 +344,7 @@ class EpisodeBatch:
     workers: int = 1
     keep: int | None = None  # stop once the dataset holds this many episodes
     made_by: Provenance = Provenance()
+    executor: Executor = POOL
 
 
 def record_episodes(
@@ -363,7 +366,7 @@ def record_episodes(
     start, kept, records = time.perf_counter(), 0, []
     mode = next(iter(tasks.values())).config.mode if tasks else ""
     bar = tqdm(total=len(todo), desc=f"episodes ({mode})", unit="ep", disable=not progress)
-    outcomes = fan_out(worker, list(todo.values()), batch.workers)
+    outcomes = fan_out(worker, list(todo.values()), batch.workers, batch.executor)
     try:
         for n, outcome in enumerate(outcomes, start=1):
             aid = ids[(outcome.task.garment_id, outcome.task.seed)]

@@ -10,6 +10,7 @@ from pathlib import Path
 
 from pydantic_core import to_jsonable_python
 
+from stages.executor import POOL, Executor
 from stages.garments.generate import MeshSetRequest
 from stages.garments.template import load_template
 from stages.texturing.combine import Providers
@@ -77,6 +78,7 @@ class DatasetArtifactRequest:
     seed: int = 0
     workers: int = 1
     judge: str = "heuristic"  # recorded: which texture pick the garments had
+    executor: Executor = POOL  # where the captures run (not part of the dataset's id: the images are the same)
 
 
 def dataset_artifact(store: ArtifactStore, request: DatasetArtifactRequest, partition: str | None = None,
@@ -92,7 +94,8 @@ def dataset_artifact(store: ArtifactStore, request: DatasetArtifactRequest, part
     folders = [(g["id"], str(store.local_path(g["path"]))) for g in request.garments]
     with store.write_artifact("keypoint_dataset", aid) as tmp:
         summary = make_keypoint_dataset(tmp, DatasetRequest(folders, request.images, request.capture, request.seed,
-                                                            request.workers, template_skeleton(template)),
+                                                            request.workers, template_skeleton(template),
+                                                            request.executor),
                                         progress=progress, info={"template": template.name})  # fmt: skip
     row = _row(store, "keypoint_dataset", aid, DATASET_STAGE, parents, params, request.seed,
                KEYPOINT_DATA_CODE_VERSION, partition, run_id) | {

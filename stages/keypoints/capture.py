@@ -24,7 +24,7 @@ from stages.simulation.action import GRIPPERS, make_action
 from stages.simulation.env import ResetOptions
 from stages.texturing.export import load_texture
 
-from .coco import HIDDEN, UNLABELLED, VISIBLE
+from .coco import HIDDEN, UNLABELLED, VISIBLE, annotation
 from .config import CaptureConfig
 
 _JPEG = [cv2.IMWRITE_JPEG_QUALITY, 95]
@@ -82,9 +82,8 @@ class CapturedImage:
     state: int  # 0: after the reset; i: after fold i
     view: int
     flipped: bool
-    pixels: np.ndarray  # (K, 2) in channel order
     flags: np.ndarray  # (K,) COCO flags
-    mask: np.ndarray  # (H, W) bool
+    annotation: dict  # its COCO annotation (keypoints, box, run-length mask): no pixel array travels back
     camera: dict
 
 
@@ -170,9 +169,9 @@ def capture_worker(task: CaptureTask) -> CaptureOutcome:
             images.append(CapturedImage(
                 image_id=image_id, file_name=f"images/{name}.jpg", mask_file=f"masks/{name}.png",
                 garment_id=task.garment_id, category=garment.category, state=state,
-                view=len(images) % cfg.views_per_state, flipped=bool(obs.flipped), pixels=pixels, flags=flags,
-                mask=frame.mask.copy(), camera={"K": camera.intrinsics.tolist(),
-                                               "cam_to_world": camera.cam_to_world.tolist()},
+                view=len(images) % cfg.views_per_state, flipped=bool(obs.flipped), flags=flags,
+                annotation=annotation(image_id, image_id, garment.category, pixels, flags, frame.mask),
+                camera={"K": camera.intrinsics.tolist(), "cam_to_world": camera.cam_to_world.tolist()},
             ))  # fmt: skip
             render_s += time.perf_counter() - t0
     finally:

@@ -1,6 +1,6 @@
-"""A synthetic keypoint dataset: capture episodes fanned out over spawned workers (as demonstrations are), the
-labels gathered into one COCO keypoints file (``annotations.json``) beside ``images/`` (JPEG) and ``masks/``
-(PNG), plus ``dataset.json`` (what made it).
+"""A synthetic keypoint dataset: capture episodes fanned out as demonstrations are (spawned workers or Ray; the
+workers write the images and masks and return their labels), the labels gathered into one COCO keypoints file
+(``annotations.json``) beside ``images/`` (JPEG) and ``masks/`` (PNG), plus ``dataset.json`` (what made it).
 
 Deterministic given the seed: episode ``i`` uses garment ``i mod G`` and its own seed, and its images have the
 ids ``i * per_episode ...``, whichever worker runs it.
@@ -9,22 +9,19 @@ ids ``i * per_episode ...``, whichever worker runs it.
 from __future__ import annotations
 
 import json
-import multiprocessing
 import time
-from collections.abc import Iterator
-from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 from tqdm import tqdm
 
+from stages.executor import POOL, Executor, fan_out
 from stages.garments.io import load_garment
-from stages.rendering import rasterize_in_calling_thread
 from storage.atomic import atomic_path
 
-from .capture import CaptureOutcome, CaptureTask, capture_worker
-from .coco import ANNOTATIONS, VISIBLE, annotation, coco_category, write_coco
+from .capture import CaptureTask, capture_worker
+from .coco import ANNOTATIONS, VISIBLE, coco_category, write_coco
 from .config import CaptureConfig
 
 DATASET_JSON = "dataset.json"
@@ -40,6 +37,7 @@ class DatasetRequest:
     seed: int = 0
     workers: int = 1
     skeleton: list[tuple[str, str]] = field(default_factory=list)  # keypoint name pairs (the template's edges)
+    executor: Executor = POOL  # where the captures run: the spawned pool, or Ray
 
 
 @dataclass(frozen=True)
@@ -61,15 +59,6 @@ class DatasetSummary:
 
 def episode_seed(base_seed: int, index: int) -> int:
     return int(np.random.SeedSequence([base_seed, index, 0x6B9]).generate_state(1)[0])
-
-
-def _outcomes(tasks: list[CaptureTask], workers: int) -> Iterator[CaptureOutcome]:
-    if workers <= 1:
-        yield from map(capture_worker, tasks)
-        return
-    spawn = multiprocessing.get_context("spawn")  # never fork a process that may hold Taichi or GL state
-    with ProcessPoolExecutor(workers, mp_context=spawn, initializer=rasterize_in_calling_thread) as pool:
-        yield from pool.map(capture_worker, tasks)
 
 
 def make_keypoint_dataset(out: Path, request: DatasetRequest, progress: bool = False,
@@ -94,8 +83,9 @@ def make_keypoint_dataset(out: Path, request: DatasetRequest, progress: bool = F
     images, annotations, sim_s, render_s = [], [], 0.0, 0.0
     flags_all = []
     bar = tqdm(total=request.images, desc="keypoint images", unit="img", disable=not progress)
+    outcomes = fan_out(capture_worker, tasks, request.workers, request.executor)
     try:
-        for outcome in _outcomes(tasks, request.workers):
+        for outcome in outcomes:
             sim_s, render_s = sim_s + outcome.sim_seconds, render_s + outcome.render_seconds
             for im in outcome.images:
                 images.append({
@@ -103,11 +93,12 @@ def make_keypoint_dataset(out: Path, request: DatasetRequest, progress: bool = F
                     "mask_file": im.mask_file, "garment_id": im.garment_id, "state": im.state, "view": im.view,
                     "flipped": im.flipped, "camera": im.camera,
                 })  # fmt: skip
-                annotations.append(annotation(im.image_id, im.image_id, im.category, im.pixels, im.flags, im.mask))
+                annotations.append(im.annotation)
                 flags_all.append(im.flags)
             bar.update(len(outcome.images))
             bar.set_postfix(img_per_s=f"{len(images) / (time.perf_counter() - start):.2f}")
     finally:
+        outcomes.close()
         bar.close()
     seconds = time.perf_counter() - start
     category = categories[0]

@@ -13,6 +13,7 @@ from pathlib import Path
 
 from pydantic_core import to_jsonable_python
 
+from stages.executor import POOL, Executor
 from storage import ArtifactStore, artifact_id, canonical_json, content_hash
 
 from .checkpoint import CONFIG, LOSS_CURVE, POLICY_CODE_VERSION, WEIGHTS, read_config
@@ -91,9 +92,9 @@ def train_policy_artifact(store: ArtifactStore, request: PolicyRequest, partitio
 def evaluate_policy_artifact(store: ArtifactStore, policy_row: dict, garments: list[dict], rollouts: int, seed: int,
                              workers: int = 1, videos: int = 0, config: RolloutConfig = RolloutConfig(),
                              partition: str | None = None, run_id: str | None = None,
-                             progress: bool = False) -> dict:  # fmt: skip
+                             progress: bool = False, executor: Executor = POOL) -> dict:  # fmt: skip
     """Evaluate a ``policies`` row on held-out ``garments`` rows; the ``policy_evaluations`` row (parents: the
-    policy and the garments)."""
+    policy and the garments). ``executor``: where the rollouts run (the results are the same)."""
     folders = [(g["id"], str(store.local_path(g["path"]))) for g in garments]
     params = {"rollouts": rollouts, "videos": videos, "config": canonical_json(to_jsonable_python(config))}
     parents = [policy_row["id"], *sorted(g["id"] for g in garments)]
@@ -103,7 +104,7 @@ def evaluate_policy_artifact(store: ArtifactStore, policy_row: dict, garments: l
         return manifest.rows([eid])[0]
     policy_dir = Path(store.local_path(policy_row["path"]))
     with store.write_artifact("policy_evaluation", eid) as tmp:
-        request = EvaluationRequest(policy_dir, folders, rollouts, seed, workers, videos, config)
+        request = EvaluationRequest(policy_dir, folders, rollouts, seed, workers, videos, config, executor)
         summary = evaluate_policy(request, tmp, progress=progress)
     path = store.artifact_path("policy_evaluation", eid)
     digest, size = content_hash(store.fs, path)

@@ -27,6 +27,7 @@ from typing import ClassVar, Protocol
 import numpy as np
 from pydantic_core import to_jsonable_python
 
+from stages.executor import POOL, Executor
 from stages.folding.demos import (
     DemoSummary,
     EpisodeBatch,
@@ -323,6 +324,7 @@ class DaggerRoundRequest:
     keep: int | None = None  # stop once the round's dataset holds this many episodes
     config: DaggerConfig = field(default_factory=DaggerConfig)
     policy_id: str | None = None  # the policy's artifact id, when it is one (a parent of every episode)
+    executor: Executor = POOL  # where the rollouts run: the spawned pool, or Ray
 
     def __post_init__(self) -> None:
         if self.rollouts < 1 or self.round_index < 1:
@@ -360,5 +362,5 @@ def run_dagger_round(root: Path, request: DaggerRoundRequest, store: ArtifactSto
                                 request.round_index)  # fmt: skip
     made_by = Provenance(DAGGER_STAGE, DAGGER_CODE_VERSION, "kg-dagger",
                          (request.policy_id,) if request.policy_id else ())  # fmt: skip
-    return record_episodes(root, writer, tasks, dagger_worker, EpisodeBatch(params, request.workers, request.keep,
-                           made_by), store, progress, partition, run_id)  # fmt: skip
+    batch = EpisodeBatch(params, request.workers, request.keep, made_by, request.executor)
+    return record_episodes(root, writer, tasks, dagger_worker, batch, store, progress, partition, run_id)

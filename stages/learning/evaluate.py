@@ -21,13 +21,13 @@ from pydantic_core import to_jsonable_python
 from scipy.stats import binomtest
 from tqdm import tqdm
 
+from stages.executor import POOL, Executor, fan_out
 from stages.folding.demos import DemoConfig, episode_seed
 from stages.folding.episode import DEMO_SIM, ReferenceFolds, diverged
 from stages.folding.metric import FoldMetricConfig, aligned_distance
 from stages.folding.monitor import GraspMonitor, MonitorConfig
 from stages.folding.observation import environment_state
 from stages.folding.plans import PARK_M, strategy_for
-from stages.folding.pool import fan_out
 from stages.garments.io import load_garment
 from stages.garments.keypoints import DETECTOR_CHANNELS, Category
 from stages.simulation.action import GRIPPERS, make_action, parse_action, state_of
@@ -122,7 +122,7 @@ class RolloutTask:
     garment_dir: str
     seed: int
     config: RolloutConfig
-    video: bool  # record the head camera as frames for an MP4
+    video_path: str | None = None  # record the head camera as this MP4 (and a strip PNG beside it)
 
 
 @dataclass(frozen=True)
@@ -137,7 +137,7 @@ class RolloutResult:
     judged_grasps: int
     flipped: bool
     seconds: float
-    frames: np.ndarray | None = None  # (T, H, W, 3) uint8 when a video was asked for
+    video_path: str | None = None  # the MP4 the worker wrote (when one was asked for and the rollout took a step)
 
 
 class RolloutContext:
@@ -216,14 +216,14 @@ def rollout_worker(task: RolloutTask) -> RolloutResult:
     runner = PolicyRunner(policy, garment.category, task.seed)
     grasps = GraspCounter(garment.category, cfg.monitor)
     obs = ctx.env.reset(garment, task.seed, cfg.reset)
-    render = policy.config.observation == "image" or task.video
+    render = policy.config.observation == "image" or task.video_path is not None
     frames, previous, still, steps, ended = [], None, 0, 0, "max_steps"
     while steps < cfg.max_steps:
         if diverged(obs.vertices):
             ended = "diverged"
             break
         image = ctx.render(garment, task.garment_dir, obs, cfg.image_size_px) if render else None
-        if task.video:
+        if task.video_path is not None:
             frames.append(image)
         action = runner.act(obs, image)
         if previous is not None:
@@ -242,12 +242,23 @@ def rollout_worker(task: RolloutTask) -> RolloutResult:
     reference = ctx.references.get(ctx.env, task.garment_id, garment, strategy, obs.flipped)
     blown_up = ended == "diverged" or diverged(obs.vertices) or diverged(reference)
     distance = float("inf") if blown_up else aligned_distance(obs.vertices, reference)
+    if frames:  # written here, on the shared path: the frames never travel back to the caller
+        write_video(np.stack(frames), Path(task.video_path))
     return RolloutResult(
         garment_id=task.garment_id, seed=task.seed, success=bool(distance < cfg.metric.threshold_m),
         distance_m=distance, steps=steps, ended=ended, failed_grasps=grasps.failed, judged_grasps=grasps.judged,
         flipped=bool(obs.flipped), seconds=time.perf_counter() - start,
-        frames=np.stack(frames) if frames else None,
+        video_path=task.video_path if frames else None,
     )  # fmt: skip
+
+
+def write_video(frames: np.ndarray, path: Path) -> None:
+    """A rollout's frames as an MP4 at the demonstrations' rate, and a strip PNG of a few of them beside it."""
+    from stages.datasets import encode_video
+    from stages.folding.demos import FPS
+
+    encode_video(frames, path, FPS)
+    write_strip(frames, path.with_suffix(".png"))
 
 
 @dataclass(frozen=True)
@@ -259,6 +270,7 @@ class EvaluationRequest:
     workers: int = 1
     videos: int = 0  # the first this many rollouts are recorded as MP4
     config: RolloutConfig = field(default_factory=RolloutConfig)
+    executor: Executor = POOL  # where the rollouts run: the spawned pool, or Ray
 
 
 @dataclass(frozen=True)
@@ -312,28 +324,23 @@ def evaluate_policy(request: EvaluationRequest, out: Path, progress: bool = Fals
     import pyarrow as pa
     import pyarrow.parquet as pq
 
-    from stages.datasets import encode_video
-    from stages.folding.demos import FPS
-
     out = Path(out)
     check_held_out(Path(request.policy_dir), request.garments)
     check_observes(Path(request.policy_dir), request.garments)
     tasks = [
         RolloutTask(str(Path(request.policy_dir).resolve()), *request.garments[i % len(request.garments)],
-                    episode_seed(request.seed, i), request.config, i < request.videos)
+                    episode_seed(request.seed, i), request.config,
+                    str(out / "videos" / f"rollout_{i:03d}.mp4") if i < request.videos else None)
         for i in range(request.rollouts)
     ]  # fmt: skip
     (out / "videos").mkdir(parents=True, exist_ok=True)
     start, rows, successes = time.perf_counter(), [], 0
     bar = tqdm(total=len(tasks), desc="evaluate", unit="rollout", disable=not progress)
     try:
-        for i, result in enumerate(fan_out(rollout_worker, tasks, request.workers)):
-            row = {k: v for k, v in asdict(result).items() if k != "frames"} | {"rollout": i}
-            if result.frames is not None:
-                path = out / "videos" / f"rollout_{i:03d}.mp4"
-                encode_video(result.frames, path, FPS)
-                write_strip(result.frames, path.with_suffix(".png"))
-                row["video_path"] = str(path.relative_to(out))
+        for i, result in enumerate(fan_out(rollout_worker, tasks, request.workers, request.executor)):
+            row = {k: v for k, v in asdict(result).items() if k != "video_path"} | {"rollout": i}
+            if result.video_path is not None:
+                row["video_path"] = str(Path(result.video_path).relative_to(out))
             rows.append(row)
             successes += result.success
             bar.set_postfix(success=f"{successes}/{len(rows)}")

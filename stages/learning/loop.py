@@ -11,6 +11,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from stages.executor import POOL, Executor
 from storage import ArtifactStore
 
 from .checkpoint import CONFIG, read_config, training_garments
@@ -40,6 +41,7 @@ class DaggerLoopRequest:
     workers: int = 1
     config: DaggerConfig = field(default_factory=DaggerConfig)
     name: str = "kg_dagger"
+    executor: Executor = POOL  # where each round's rollouts run
 
     def __post_init__(self) -> None:
         if self.rounds < 1 or self.keep_per_round < 1:
@@ -61,7 +63,7 @@ def dagger_loop(work: Path, request: DaggerLoopRequest, store: ArtifactStore | N
         root = work / "datasets" / f"{request.name}-round{i}"
         round_request = DaggerRoundRequest(current, trained_on, request.attempts_per_keep * request.keep_per_round,
                                            i, request.seed * 10 + 2 + i, request.workers, request.keep_per_round,
-                                           request.config)  # fmt: skip
+                                           request.config, executor=request.executor)  # fmt: skip
         summary = run_dagger_round(root, round_request, store, progress=progress)
         if round_episodes(root):  # a round that kept nothing adds nothing (M_i then retrains on the same data)
             datasets.append(root)
