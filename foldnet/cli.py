@@ -9,6 +9,8 @@ import socket
 import sys
 from pathlib import Path
 
+from foldnet.flags import add_fan_out_flags, executor_of
+
 
 def _data_flag(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--data", help="data root: a folder or fsspec URL (default: $FOLDNET_DATA, else ./data "
@@ -184,7 +186,7 @@ def cmd_demos(args: argparse.Namespace) -> int:
     meshes = MeshSetRequest(_template_path(args.template), count=args.garments, seed=args.seed, config=mesh_config)
     garments = garment_folders(store, textured_garments(store, meshes, progress=True).garments.rows)
     config = DemoConfig(mode=args.mode, strategy=args.strategy, width_px=width, height_px=height)
-    request = DemoRequest(garments, args.count, config, args.seed, args.workers, args.keep)
+    request = DemoRequest(garments, args.count, config, args.seed, args.workers, args.keep, executor_of(args))
     summary = generate_demonstrations(Path(args.out), request, store, progress=True)
     problems = validate_dataset(Path(args.out))
     print(f"{summary.kept}/{summary.attempted} episodes kept ({summary.success_rate:.0%} success, "
@@ -227,7 +229,7 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
                             config=MeshConfig(edge_length_m=args.edge_length))  # fmt: skip
     garments = garment_folders(store, textured_garments(store, meshes, progress=True).garments.rows)
     request = EvaluationRequest(Path(args.policy), garments, args.count, args.seed, args.workers, args.videos,
-                                RolloutConfig(max_steps=args.max_steps))  # fmt: skip
+                                RolloutConfig(max_steps=args.max_steps), executor_of(args))  # fmt: skip
     try:
         summary = evaluate_policy(request, Path(args.out), progress=True)
     except ValueError as exc:
@@ -265,7 +267,8 @@ def cmd_dagger_round(args: argparse.Namespace) -> int:
         if not trained:
             raise ValueError(f"none of {args.policy}'s training garments are {args.template} garments in {store.root}")
         request = DaggerRoundRequest(Path(args.policy), [(g, known[g]) for g in trained], args.count, args.round,
-                                     args.seed, args.workers, args.keep, _dagger_config(args))  # fmt: skip
+                                     args.seed, args.workers, args.keep, _dagger_config(args),
+                                     executor=executor_of(args))  # fmt: skip
         summary = run_dagger_round(Path(args.out), request, store, progress=True)
     except (FileNotFoundError, ValueError) as exc:
         raise SystemExit(f"foldnet dagger-round: {exc}") from None
@@ -284,7 +287,7 @@ def cmd_dagger(args: argparse.Namespace) -> int:
     try:
         request = DaggerLoopRequest([Path(d) for d in args.base], _template_garments(store, args.template),
                                     args.rounds, args.keep, preset, args.attempts_per_keep, args.fine_tune,
-                                    args.seed, args.workers, _dagger_config(args))  # fmt: skip
+                                    args.seed, args.workers, _dagger_config(args), executor=executor_of(args))
         records = dagger_loop(Path(args.out), request, store)
     except (FileNotFoundError, ValueError) as exc:
         raise SystemExit(f"foldnet dagger: {exc}") from None
@@ -301,7 +304,7 @@ def cmd_experiment(args: argparse.Namespace) -> int:
         result = demo_methods_experiment(
             Path(resolve_data_root(args.data)), Path(args.out), args.template, args.trajectories, args.eval_count,
             args.seed, args.eval_seed, args.garments, args.rounds, args.preset, args.steps, args.workers,
-            args.videos, args.max_steps, args.edge_length, args.attempts_per_keep,
+            args.videos, args.max_steps, args.edge_length, args.attempts_per_keep, executor_of(args),
         )  # fmt: skip
         for arm, r in result["arms"].items():
             lo, hi = r["interval_95"]
@@ -311,7 +314,8 @@ def cmd_experiment(args: argparse.Namespace) -> int:
         return 0
     result = policy_experiment(Path(resolve_data_root(args.data)), Path(args.out), args.template, args.demos,
                                args.garments, args.preset, args.steps, args.rollouts, args.workers, args.videos,
-                               args.seed, args.eval_seed, args.max_steps, args.edge_length)  # fmt: skip
+                               args.seed, args.eval_seed, args.max_steps, args.edge_length,
+                               executor_of(args))  # fmt: skip
     e = result["evaluation"]
     print(f"{result['template']}: {result['demonstrations']['episodes']} demonstrations -> {result['preset']} policy "
           f"({result['training']['steps']} steps) -> {e['successes']}/{e['rollouts']} held-out rollouts folded "
@@ -371,7 +375,7 @@ def cmd_bench(args: argparse.Namespace) -> int:
 def _dagger_flags(p: argparse.ArgumentParser) -> None:
     from stages.learning.evaluate import RolloutConfig
 
-    p.add_argument("--workers", type=int, default=1, help="spawned worker processes (one per core)")
+    add_fan_out_flags(p)
     p.add_argument("--max-steps", type=int, default=RolloutConfig().max_steps, help="rollout cut-off")
     p.add_argument("--expert-takes-stalls", action="store_true", help="a stalled policy hands over to the expert "
                    "instead of ending the episode (off: the paper gates on grasp failures only)")  # fmt: skip
@@ -444,7 +448,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--garments", type=int, default=2, help="textured garments to spread episodes over")
     p.add_argument("--size", default=_default_image_size(), help="head camera image size WIDTHxHEIGHT (default "
                    "%(default)s)")  # fmt: skip
-    p.add_argument("--workers", type=int, default=1, help="spawned worker processes (one per core)")
+    add_fan_out_flags(p)
     p.add_argument("--edge-length", type=float, default=MeshConfig.edge_length_m,
                    help="mesh edge length of new garments, metres (default %(default)s)")  # fmt: skip
     p.set_defaults(func=cmd_demos)
@@ -469,7 +473,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--seed", type=int, default=1, help="garments and starts as `foldnet demos --seed` picks them; "
                    "garments of the policy's training data are refused")  # fmt: skip
     p.add_argument("--out", required=True)
-    p.add_argument("--workers", type=int, default=1, help="spawned worker processes (one per core)")
+    add_fan_out_flags(p)
     p.add_argument("--videos", type=int, default=4, help="rollouts recorded as MP4 + strip PNG")
     p.add_argument("--max-steps", type=int, default=RolloutConfig().max_steps, help="cut-off (default %(default)s)")
     p.add_argument("--edge-length", type=float, default=MeshConfig.edge_length_m,
@@ -516,7 +520,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--preset", choices=list(PRESETS), default="cpu")
     p.add_argument("--steps", type=int, help="optimizer steps (default: the preset's)")
     p.add_argument("--rollouts", type=int, default=50, help="held-out rollouts, one garment each")
-    p.add_argument("--workers", type=int, default=2)
+    add_fan_out_flags(p, workers=2)
     p.add_argument("--videos", type=int, default=50, help="rollouts recorded (strips of a success and a failure kept)")
     p.add_argument("--seed", type=int, default=0, help="training garments and starts")
     p.add_argument("--eval-seed", type=int, default=1, help="held-out garments and starts")

@@ -8,6 +8,7 @@ import time
 from pathlib import Path
 
 from stages.datasets import validate_dataset
+from stages.executor import POOL, Executor
 from stages.folding.demos import DemoConfig, DemoRequest, garment_folders, generate_demonstrations
 from stages.garments import DEFAULT_TEMPLATES_DIR
 from stages.garments.generate import MeshSetRequest
@@ -27,7 +28,7 @@ from storage import ArtifactStore
 def policy_experiment(data: Path, out: Path, template: str = "vest", demos: int = 300, garments: int = 100,
                       preset: str = "cpu", steps: int | None = None, rollouts: int = 50, workers: int = 2,
                       videos: int = 50, seed: int = 0, eval_seed: int = 1, max_steps: int = RolloutConfig().max_steps,
-                      edge_length_m: float = MeshConfig.edge_length_m) -> dict:  # fmt: skip
+                      edge_length_m: float = MeshConfig.edge_length_m, executor: Executor = POOL) -> dict:  # fmt: skip
     """Perfect-mode demonstrations of ``template`` (``demos`` attempts over ``garments`` garments of ``seed``) ->
     a ``preset`` policy -> ``rollouts`` closed-loop rollouts on held-out garments of ``eval_seed``. Work files go
     under ``data`` (re-running finds what is made and resumes training); ``out`` gets ``result.json``, the loss
@@ -48,7 +49,8 @@ def policy_experiment(data: Path, out: Path, template: str = "vest", demos: int 
     train_folders = timed("garments_s", lambda: garment_folders(
         store, textured_garments(store, training_meshes, progress=True).garments.rows))  # fmt: skip
     summary = timed("demos_s", lambda: generate_demonstrations(
-        dataset, DemoRequest(train_folders, demos, DemoConfig(), seed, workers), store, progress=True))  # fmt: skip
+        dataset, DemoRequest(train_folders, demos, DemoConfig(), seed, workers, executor=executor), store,
+        progress=True))  # fmt: skip
     if validate_dataset(dataset):
         raise RuntimeError(f"{dataset}: invalid dataset")
     chosen = PRESETS[preset].with_train(steps=steps)
@@ -63,7 +65,7 @@ def policy_experiment(data: Path, out: Path, template: str = "vest", demos: int 
     ).garments.rows)  # fmt: skip
     evaluation_dir = Path(data) / "evaluations" / f"{policy_dir.name}-seed{eval_seed}"
     request = EvaluationRequest(policy_dir, held_out, rollouts, eval_seed, workers, videos,
-                                RolloutConfig(max_steps=max_steps))  # fmt: skip
+                                RolloutConfig(max_steps=max_steps), executor)  # fmt: skip
     evaluation = timed("evaluate_s", lambda: evaluate_policy(request, evaluation_dir, progress=True))
     out.mkdir(parents=True, exist_ok=True)
     shutil.copy2(policy_dir / "loss_curve.png", out / "loss_curve.png")
@@ -109,7 +111,8 @@ def _demo_methods_layout(data: Path, template: str, seed: int) -> Path:
 
 
 def demo_methods_datasets(store: ArtifactStore, work: Path, train_folders: list[tuple[str, str]], trajectories: int,
-                          base: int, seed: int, workers: int) -> dict[str, Path]:  # fmt: skip
+                          base: int, seed: int, workers: int,
+                          executor: Executor = POOL) -> dict[str, Path]:  # fmt: skip
     """The scripted datasets of the three arms, each exactly as large as asked: ``perfect-base`` (``base``
     perfect episodes: KG-DAgger's M_0 trains on them), ``perfect-rest`` (the rest of the Perfect arm's
     ``trajectories``) and ``noised`` (``trajectories`` noised episodes). Attempts are capped at five per kept
@@ -118,7 +121,8 @@ def demo_methods_datasets(store: ArtifactStore, work: Path, train_folders: list[
     for name, mode, keep, offset in (("perfect-base", "perfect", base, 0), ("perfect-rest", "perfect",
                                      trajectories - base, 1), ("noised", "noised", trajectories, 2)):  # fmt: skip
         root = work / "datasets" / name
-        request = DemoRequest(train_folders, 5 * keep, DemoConfig(mode=mode), seed * 10 + offset, workers, keep)
+        request = DemoRequest(train_folders, 5 * keep, DemoConfig(mode=mode), seed * 10 + offset, workers, keep,
+                              executor)  # fmt: skip
         generate_demonstrations(root, request, store, progress=True)
         if validate_dataset(root):
             raise RuntimeError(f"{root}: invalid dataset")
@@ -127,11 +131,11 @@ def demo_methods_datasets(store: ArtifactStore, work: Path, train_folders: list[
 
 
 def _evaluate_arm(policy_dir: Path, held_out: list[tuple[str, str]], count: int, seed: int, workers: int,
-                  videos: int, config: RolloutConfig) -> dict:  # fmt: skip
+                  videos: int, config: RolloutConfig, executor: Executor = POOL) -> dict:  # fmt: skip
     """The arm's held-out evaluation (the same garments and initial-state seeds for every arm), made once."""
     out = policy_dir.parent.parent / "evaluations" / f"{policy_dir.name}-seed{seed}-n{count}"
     if not (out / "summary.json").is_file():
-        request = EvaluationRequest(policy_dir, held_out, count, seed, workers, videos, config)
+        request = EvaluationRequest(policy_dir, held_out, count, seed, workers, videos, config, executor)
         evaluate_policy(request, out, progress=True)
     return json.loads((out / "summary.json").read_text()) | {"folder": str(out)}
 
@@ -141,7 +145,7 @@ def demo_methods_experiment(data: Path, out: Path, template: str = "tshirt_short
                             rounds: int = 1, preset: str = "cpu", steps: int | None = None, workers: int = 2,
                             videos: int = 4, max_steps: int = RolloutConfig().max_steps,
                             edge_length_m: float = MeshConfig.edge_length_m, attempts_per_keep: int = 20,
-                            ) -> dict:  # fmt: skip
+                            executor: Executor = POOL) -> dict:  # fmt: skip
     """Perfect vs Noised vs KG-DAgger with the same number of training trajectories (the paper's Fig. 7a).
 
     Perfect: ``trajectories`` perfect demonstrations. Noised: as many noised ones (grasps shifted, recovered by
@@ -162,7 +166,7 @@ def demo_methods_experiment(data: Path, out: Path, template: str = "tshirt_short
         return garment_folders(store, made.garments.rows)
 
     base = trajectories // 2
-    datasets = demo_methods_datasets(store, work, rows(garments, seed), trajectories, base, seed, workers)
+    datasets = demo_methods_datasets(store, work, rows(garments, seed), trajectories, base, seed, workers, executor)
     seconds["scripted_datasets_s"] = time.perf_counter() - started
     arms = {"perfect": [datasets["perfect-base"], datasets["perfect-rest"]], "noised": [datasets["noised"]]}
     chosen = PRESETS[preset].with_train(seed=seed, steps=steps)
@@ -175,7 +179,8 @@ def demo_methods_experiment(data: Path, out: Path, template: str = "tshirt_short
     keep = (trajectories - base) // rounds
     rollout = RolloutConfig(max_steps=max_steps)
     loop = DaggerLoopRequest([datasets["perfect-base"]], dict(rows(garments, seed)), rounds, keep, chosen,
-                             attempts_per_keep, seed=seed, workers=workers, config=DaggerConfig(rollout=rollout))
+                             attempts_per_keep, seed=seed, workers=workers, config=DaggerConfig(rollout=rollout),
+                             executor=executor)  # fmt: skip
     records = dagger_loop(work, loop, store)
     policies["kg_dagger"] = Path(records[-1]["policy"])
     seconds["kg_dagger_loop_s"] = time.perf_counter() - t0
@@ -183,7 +188,8 @@ def demo_methods_experiment(data: Path, out: Path, template: str = "tshirt_short
     results = {}
     for arm in ARMS:
         t0 = time.perf_counter()
-        results[arm] = _evaluate_arm(policies[arm], held_out, eval_count, eval_seed, workers, videos, rollout)
+        results[arm] = _evaluate_arm(policies[arm], held_out, eval_count, eval_seed, workers, videos, rollout,
+                                     executor)  # fmt: skip
         results[arm]["policy"] = str(policies[arm])
         results[arm]["episodes"] = sum(d["episodes"] for d in read_config(policies[arm])["datasets"])
         results[arm]["train_seconds"] = read_config(policies[arm]).get("train_seconds")

@@ -6,6 +6,8 @@ import argparse
 import json
 from pathlib import Path
 
+from foldnet.flags import add_fan_out_flags, executor_of
+
 
 def cmd_dataset(args: argparse.Namespace) -> int:
     from stages.garments.template import load_template
@@ -22,7 +24,8 @@ def cmd_dataset(args: argparse.Namespace) -> int:
     width, height = args.image_size(args.size)
     capture = CaptureConfig(width_px=width, height_px=height)
     request = DatasetRequest([(r["id"], str(store.local_path(r["path"]))) for r in rows], args.count, capture,
-                             args.seed, args.workers, template_skeleton(load_template(path)))  # fmt: skip
+                             args.seed, args.workers, template_skeleton(load_template(path)),
+                             executor_of(args))  # fmt: skip
     summary = make_keypoint_dataset(Path(args.out), request, progress=True,
                                     info={"template": load_template(path).name, "judge": args.judge})  # fmt: skip
     grid = label_grid(Path(args.out), Path(args.out) / "labels.png")
@@ -93,7 +96,7 @@ def add_keypoints_parser(sub, template_path, image_size) -> None:
                    help="texture pick: heuristic (the filter, 'Ours') or none (random, 'w/o filter')")  # fmt: skip
     p.add_argument("--size", default=f"{CaptureConfig().width_px}x{CaptureConfig().height_px}",
                    help="image size WIDTHxHEIGHT (default %(default)s, the paper's)")  # fmt: skip
-    p.add_argument("--workers", type=int, default=1, help="spawned worker processes (one per core)")
+    add_fan_out_flags(p)
     p.add_argument("--edge-length", type=float, default=MeshConfig.edge_length_m, help="mesh edge length, metres")
     p.add_argument("--out", required=True, help="the dataset folder (annotations.json, images/, masks/)")
     p.set_defaults(func=cmd_dataset, template_path=template_path, image_size=image_size)
