@@ -7,6 +7,7 @@ import json
 import os
 import socket
 import sys
+import time
 from pathlib import Path
 
 from foldnet.flags import add_fan_out_flags, executor_of
@@ -37,16 +38,14 @@ def cmd_demo(args: argparse.Namespace) -> int:
 
     def show(key: str, p: dict) -> None:
         failed = f", {p['failed']} failed" if p["failed"] else ""
-        demos = f", {p['episodes']} demonstrations" if "episodes" in p else ""
-        demos += f", tiny policy folds {p['success_rate']:.0%} of held-out starts" if "success_rate" in p else ""
-        demos += f", its DAgger round kept {p['dagger_round_kept']}" if "dagger_round_kept" in p else ""
-        print(f"  {key:14s} {p['valid']:4d}/{p['meshes']:<4d} valid meshes, {p['garments']:4d} textured garments"
-              f"{demos}{failed}   preview: {p['garments_grid']}", flush=True)  # fmt: skip
+        print(f"  {key:14s} done: {p['valid']}/{p['meshes']} valid meshes, {p['garments']} garments{failed}   "
+              f"preview: {p['garments_grid']}", flush=True)  # fmt: skip
 
-    print(f"FoldNet demo: templates -> meshes -> texture candidates -> garments -> demonstrations -> policies -> "
-          f"policy evaluations -> a KG-DAgger round -> its evaluation, {args.count} garments, {args.demos} "
-          f"demonstration attempts and {args.rollouts} evaluation rollouts of a tiny policy per template\n",
-          flush=True)  # fmt: skip
+    print(f"FoldNet demo, per template: meshes -> texture candidates -> garments ({args.count}) -> demonstrations "
+          f"({args.demos} attempts) -> a tiny policy -> its evaluation ({args.rollouts} rollouts) -> a KG-DAgger round "
+          f"-> its evaluation; garments -> keypoint images ({args.keypoint_images}) -> a tiny detector -> its "
+          f"evaluation\n", flush=True)  # fmt: skip
+    start = time.perf_counter()
     report = run_demo(
         resolve_data_root(args.data),
         count=args.count,
@@ -55,16 +54,62 @@ def cmd_demo(args: argparse.Namespace) -> int:
         on_partition=show,
         demos=args.demos,
         rollouts=args.rollouts,
+        keypoint_images=args.keypoint_images,
     )
+    print(f"\nSummary ({(time.perf_counter() - start) / 60:.1f} min):\n")
+    print(demo_summary_table(report.partitions))
     places = {"artifacts": f"{report.data_root}/artifacts"}
     places |= {f"manifest {name}": path for name, path in report.manifests.items()}
-    places["dagster home"] = report.dagster_home
+    places |= {"datasets": f"{report.data_root}/datasets", "settings": report.settings,
+               "dagster home": report.dagster_home}  # fmt: skip
     print()
     for label, path in places.items():
         print(f"  {label + ':':30s} {path}")
     print(f"\nBrowse it: foldnet ui --data {report.data_root}")
     bad = sum(p["meshes"] - p["valid"] + p["failed"] for p in report.partitions.values())
     return 1 if bad else 0
+
+
+def demo_summary_table(partitions: dict[str, dict]) -> str:
+    """One row per template: what each stage made (``-``: the stage did not run, e.g. no episode was kept)."""
+
+    def cell(p: dict, key: str, fmt=str) -> str:
+        return fmt(p[key]) if key in p else "-"
+
+    header = ("template", "meshes valid", "garments", "demos kept", "policy success", "DAgger kept", "kp images",
+              "kp mAP")  # fmt: skip
+    rows = [header]
+    for key, p in partitions.items():
+        demos = f"{p['episodes']}/{p['attempted']}" if "episodes" in p else "-"
+        rows.append((key, f"{p['valid']}/{p['meshes']}", str(p["garments"]), demos,
+                     cell(p, "success_rate", lambda v: f"{v:.0%}"), cell(p, "dagger_round_kept"),
+                     cell(p, "keypoint_images"), cell(p, "keypoint_map", lambda v: f"{v:.1%}")))  # fmt: skip
+    widths = [max(len(r[i]) for r in rows) for i in range(len(header))]
+    lines = ["  " + "  ".join(c.ljust(w) for c, w in zip(r, widths, strict=True)) for r in rows]
+    lines.insert(1, "  " + "  ".join("-" * w for w in widths))
+    return "\n".join(lines)
+
+
+def cmd_settings(args: argparse.Namespace) -> int:
+    import yaml
+
+    from pipeline.settings import load_settings, settings_path_for, update_settings
+    from storage import resolve_data_root
+
+    path = settings_path_for(resolve_data_root(args.data))
+    try:
+        if args.action == "set":
+            pairs = [item.partition("=") for item in args.values]
+            if not args.values or any(not sep or not key for key, sep, _ in pairs):
+                raise SystemExit("foldnet settings set: give KEY=VALUE pairs, e.g. garments=8")
+            update_settings(path, {key: yaml.safe_load(value) for key, _, value in pairs}, args.template)
+        settings = load_settings(path)
+    except ValueError as exc:
+        raise SystemExit(f"foldnet: {exc}") from None
+    print(f"# {path}{'' if path.exists() else ' (not written yet: built-in defaults)'}")
+    print(yaml.safe_dump({"defaults": settings.defaults.model_dump(), "templates": settings.templates},
+                         sort_keys=False), end="")  # fmt: skip
+    return 0
 
 
 def cmd_ui(args: argparse.Namespace) -> int:
@@ -403,7 +448,16 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--demos", type=int, default=2, help="demonstration episodes to attempt per template (0: none)")
     p.add_argument("--rollouts", type=int, default=2,
                    help="evaluation rollouts of a tiny policy per template, trained on its demonstrations (0: none)")
+    p.add_argument("--keypoint-images", type=int, default=24,
+                   help="keypoint-detection images per template, for a tiny detector and its evaluation (0: none)")
     p.set_defaults(func=cmd_demo)
+
+    p = sub.add_parser("settings", help="print or set what each template partition gets (garments, episodes...)")
+    _data_flag(p)
+    p.add_argument("action", nargs="?", choices=["show", "set"], default="show")
+    p.add_argument("values", nargs="*", metavar="KEY=VALUE", help="with `set`: e.g. garments=8 judge=none")
+    p.add_argument("--template", help="with `set`: override for this template only")
+    p.set_defaults(func=cmd_settings)
 
     p = sub.add_parser("ui", help="start the Dagster UI on 127.0.0.1 with the project's persistent instance")
     _data_flag(p)

@@ -11,6 +11,7 @@ from .defs.garments import garment_meshes, garment_templates
 from .defs.keypoints import keypoint_evaluations, keypoint_images, keypoint_models
 from .defs.learning import policies, policy_evaluations
 from .defs.resources import default_resources
+from .defs.run_tags import JOBS
 from .defs.texturing import garments, texture_candidates
 
 
@@ -22,6 +23,7 @@ def build_definitions(data_root: str | None = None, templates_dir: str | None = 
                 keypoint_evaluations],
         sensors=[template_file_sensor, automation_sensor],
         schedules=[nightly_dagger_round],
+        jobs=JOBS,  # one per stage and resource class, with the run tags that pick a cluster node
         resources=default_resources(data_root, templates_dir),
         # One asset partition per run: in-process execution avoids a subprocess per step (seconds on 2 cores).
         executor=dg.in_process_executor,

@@ -1,4 +1,4 @@
-"""``foldnet demo``: materialize the lineage built so far, for every template, in a persistent instance."""
+"""``foldnet demo``: materialize the whole lineage, for every template, in a persistent instance."""
 
 from __future__ import annotations
 
@@ -15,16 +15,19 @@ from .definitions import build_definitions
 from .defs.dagger import dagger_evaluations, dagger_rounds
 from .defs.demonstrations import demonstrations
 from .defs.garments import garment_meshes, garment_templates
+from .defs.keypoints import keypoint_evaluations, keypoint_images, keypoint_models
 from .defs.learning import policies, policy_evaluations
 from .defs.templates_sync import sync_templates
 from .defs.texturing import garments, texture_candidates
 from .instance import local_instance
+from .settings import update_settings
 
 
 @dataclass(frozen=True)
 class DemoReport:
     data_root: str
     dagster_home: str
+    settings: str  # the project settings file the demo's counts were written to
     manifests: dict[str, str]
     partitions: dict[str, dict]  # template -> {meshes, valid, garments, failed, preview grids}
 
@@ -38,31 +41,30 @@ def run_demo(
     on_partition: Callable[[str, dict], None] | None = None,
     demos: int = 2,
     rollouts: int = 2,
+    keypoint_images: int = 24,
 ) -> DemoReport:
-    """One run per template partition through meshes, texture candidates and garments, then ``demos`` attempted
-    perfect-mode demonstrations per template (0: none), like backfills from the UI; where episodes were kept, a
-    ``tiny`` policy (seconds of training: it folds nothing, it shows the lineage), ``rollouts`` evaluation
-    rollouts of it on held-out garments and one KG-DAgger round (0: none). ``on_partition`` reports progress."""
+    """Every stage for every template, one Dagster run per asset group and partition, like runs from the UI:
+    meshes, texture candidates and garments; ``demos`` attempted perfect-mode demonstrations (0: none); where
+    episodes were kept, a ``tiny`` policy (seconds of training: it folds nothing, it shows the lineage),
+    ``rollouts`` evaluation rollouts of it on held-out garments and one KG-DAgger round; ``keypoint_images``
+    keypoint images, a tiny detector and its held-out evaluation (0: none). ``on_partition`` reports progress.
+
+    The counts become the project's settings (``<data>/settings.yaml``), so runs the UI or a sensor starts later
+    (a template edit) make as many garments and episodes as this one did."""
     instance = local_instance(data_root)
     defs = build_definitions(data_root, templates_dir)
     resources = defs.resources
+    chosen = {"garments": count, "seed": seed, "demonstrations": demos, "keypoint_images": max(keypoint_images, 1)}
+    chosen |= {"edge_length_m": edge_length_m} if edge_length_m else {}
+    update_settings(Path(resources["settings"].path), chosen)
     files = resources["templates"].files()
     sync_templates(instance, files)
-    config = {"count": count, "seed": seed} | ({"edge_length_m": edge_length_m} if edge_length_m else {})
     partitions = {}
     for key in files:
         result = dg.materialize(
-            [garment_templates, garment_meshes, texture_candidates, garments],
-            selection=[garment_meshes, texture_candidates, garments],
-            partition_key=key,
-            instance=instance,
-            resources=resources,
-            run_config={
-                "ops": {"garment_meshes": {"config": config}},
-                "loggers": {"console": {"config": {"log_level": "WARNING"}}},
-            },
-            tags={"foldnet/source": "demo"},
-        )
+            ALL_ASSETS, selection=[garment_meshes, texture_candidates, garments], partition_key=key,
+            instance=instance, resources=resources, run_config=QUIET, tags=DEMO_TAGS,
+        )  # fmt: skip
         meta = {
             node: result.asset_materializations_for_node(node)[0].metadata
             for node in ("garment_meshes", "texture_candidates", "garments")
@@ -78,27 +80,30 @@ def run_demo(
         }
         if demos:
             demo_run = dg.materialize(
-                [garment_templates, garment_meshes, texture_candidates, garments, demonstrations],
-                selection=[demonstrations], instance=instance, resources=resources,
-                partition_key=dg.MultiPartitionKey({"template": key, "mode": "perfect"}),
-                run_config={"ops": {"demonstrations": {"config": {"episodes": demos, "seed": seed}}},
-                            "loggers": {"console": {"config": {"log_level": "WARNING"}}}},
-                tags={"foldnet/source": "demo"},
+                ALL_ASSETS, selection=[demonstrations], instance=instance, resources=resources,
+                partition_key=dg.MultiPartitionKey({"template": key, "mode": "perfect"}), run_config=QUIET,
+                tags=DEMO_TAGS,
             )  # fmt: skip
             meta = demo_run.asset_materializations_for_node("demonstrations")[0].metadata
-            partitions[key] |= {"episodes": meta["dagster/row_count"].value, "dataset": meta["dataset"].value}
+            partitions[key] |= {"episodes": meta["dagster/row_count"].value, "attempted": meta["attempted_now"].value,
+                                "dataset": meta["dataset"].value}  # fmt: skip
             if rollouts and partitions[key]["episodes"]:
                 partitions[key] |= _learn(instance, resources, key, rollouts, edge_length_m)
+        if keypoint_images:
+            partitions[key] |= _keypoints(instance, resources, key, edge_length_m)
         if on_partition is not None:
             on_partition(key, partitions[key])
     store = ArtifactStore(data_root)
     manifests = {name: f"{store.root}/manifests/{name}" for name in store.manifest_names()}
-    return DemoReport(store.root, str(Path(instance.root_directory)), manifests, partitions)
+    return DemoReport(store.root, str(Path(instance.root_directory)), resources["settings"].path, manifests,
+                      partitions)  # fmt: skip
 
 
 ALL_ASSETS = [garment_templates, garment_meshes, texture_candidates, garments, demonstrations, policies,
-              policy_evaluations, dagger_rounds, dagger_evaluations]  # fmt: skip
+              policy_evaluations, dagger_rounds, dagger_evaluations, keypoint_images, keypoint_models,
+              keypoint_evaluations]  # fmt: skip
 QUIET = {"loggers": {"console": {"config": {"log_level": "WARNING"}}}}
+DEMO_TAGS = {"foldnet/source": "demo"}
 
 
 def _learn(instance, resources, key: str, rollouts: int, edge_length_m: float | None) -> dict:
@@ -109,7 +114,7 @@ def _learn(instance, resources, key: str, rollouts: int, edge_length_m: float | 
         {"edge_length_m": edge_length_m} if edge_length_m else {})  # fmt: skip
     run = dg.materialize(
         ALL_ASSETS, selection=[policies, policy_evaluations], instance=instance, resources=resources,
-        partition_key=key, tags={"foldnet/source": "demo"},
+        partition_key=key, tags=DEMO_TAGS,
         run_config={"ops": {"policies": {"config": {"preset": "tiny"}},
                             "policy_evaluations": {"config": evaluation}}} | QUIET,
     )  # fmt: skip
@@ -119,13 +124,29 @@ def _learn(instance, resources, key: str, rollouts: int, edge_length_m: float | 
     round_config = {"keep": 1, "attempts_per_keep": rollouts, "preset": "tiny", "workers": 1, "max_steps": 100}
     round_run = dg.materialize(
         ALL_ASSETS, selection=[dagger_rounds, dagger_evaluations], instance=instance, resources=resources,
-        partition_key=dg.MultiPartitionKey({"template": key, "night": night}), tags={"foldnet/source": "demo"},
+        partition_key=dg.MultiPartitionKey({"template": key, "night": night}), tags=DEMO_TAGS,
         run_config={"ops": {"dagger_rounds": {"config": round_config},
                             "dagger_evaluations": {"config": evaluation}}} | QUIET,
     )  # fmt: skip
     dagger = round_run.asset_materializations_for_node("dagger_rounds")[0].metadata
     return {"policy": policy["policy"].value, "success_rate": meta["success_rate"].value,
             "evaluation": meta["evaluation"].value, "dagger_round_kept": dagger["kept_now"].value}  # fmt: skip
+
+
+def _keypoints(instance, resources, key: str, edge_length_m: float | None) -> dict:
+    """The template's keypoint images (the `keypoint_images` setting), a tiny detector trained on them and its
+    evaluation on images of two held-out garments: the lineage, not a detector worth using."""
+    evaluation = {"garments": 2, "images": 8} | ({"edge_length_m": edge_length_m} if edge_length_m else {})
+    run = dg.materialize(
+        ALL_ASSETS, selection=[keypoint_images, keypoint_models, keypoint_evaluations], instance=instance,
+        resources=resources, partition_key=key, tags=DEMO_TAGS,
+        run_config={"ops": {"keypoint_models": {"config": {"preset": "tiny"}},
+                            "keypoint_evaluations": {"config": evaluation}}} | QUIET,
+    )  # fmt: skip
+    images = run.asset_materializations_for_node("keypoint_images")[0].metadata
+    scored = run.asset_materializations_for_node("keypoint_evaluations")[0].metadata
+    return {"keypoint_images": images["dagster/row_count"].value, "keypoint_map": scored["map_4_8"].value,
+            "keypoint_evaluation": scored["evaluation"].value}  # fmt: skip
 
 
 def _grid(metadata) -> str | None:

@@ -11,6 +11,7 @@ import pytest
 
 from foldnet.cli import main
 from storage import ArtifactStore, lineage
+from tests.conftest import TEMPLATE_NAMES
 
 REPO = Path(__file__).resolve().parent.parent
 
@@ -39,7 +40,7 @@ def test_demo_end_to_end_then_lineage(tmp_path):
     env = {k: v for k, v in os.environ.items() if k != "DAGSTER_HOME"}
     done = subprocess.run(
         [sys.executable, "-m", "foldnet.cli", "demo", "--data", str(data), "--count", "2", "--demos", "1",
-         "--rollouts", "1", "--edge-length", "0.045"],
+         "--rollouts", "1", "--edge-length", "0.045", "--keypoint-images", "6"],
         cwd=REPO, env=env, capture_output=True, text=True, timeout=600,
     )  # fmt: skip
     assert done.returncode == 0, done.stderr[-2000:]
@@ -51,6 +52,9 @@ def test_demo_end_to_end_then_lineage(tmp_path):
     # the held-out garments the tiny policies were evaluated on are made by the evaluation: one per trained template
     evaluations = store.manifest("policy_evaluations").read().to_pylist()
     held_out = {g for e in evaluations for g in e["parent_ids"][1:]}
+    # and the keypoint evaluations' (8 images of 2 held-out garments per template)
+    held_out |= {g for r in store.manifest("keypoint_images").read().to_pylist() if r["images"] == 8
+                 for g in r["parent_ids"]}  # fmt: skip
     meshes = store.manifest("meshes").read().to_pylist()
     assert len(meshes) == 10 + len(held_out) and all(r["valid"] and r["run_id"] for r in meshes)
     garments = store.manifest("garments").read().to_pylist()
@@ -87,13 +91,39 @@ def test_demo_end_to_end_then_lineage(tmp_path):
     from dagster import DagsterInstance
 
     instance = DagsterInstance.from_config(str(data / "dagster"))
-    # per template: meshes -> garments, demonstrations, policy + evaluation, a DAgger round + its evaluation
-    assert len(instance.get_runs()) == 10 + 2 * len(trained)
-    assert done.stdout.count("its DAgger round kept") == len(trained)
+    # per template: meshes -> garments, demonstrations, keypoints, and where an episode was kept policy + evaluation
+    # and a DAgger round + its evaluation
+    assert len(instance.get_runs()) == 15 + 2 * len(trained)
+    # the summary table: a row per template, a DAgger round's count only where a policy was trained
+    table = done.stdout[done.stdout.index("Summary"):].splitlines()
+    rows = {line.split()[0]: line.split() for line in table if line.strip().split(" ")[0] in TEMPLATE_NAMES}
+    assert set(rows) == set(TEMPLATE_NAMES) and all(r[1] == "2/2" and r[-2] == "6" for r in rows.values())
+    assert {t for t, r in rows.items() if r[5] != "-"} == trained
+    # the demo's counts are the project's settings now: a run the UI or a sensor starts makes as many
+    from pipeline.settings import load_settings
+
+    assert load_settings(data / "settings.yaml").for_template("vest").garments == 2
+    images = store.manifest("keypoint_images").read().to_pylist()
+    assert sorted(r["template_name"] for r in images if r["images"] == 6) == TEMPLATE_NAMES
     from dagster import AssetKey
 
     rounds = instance.fetch_materializations(AssetKey("dagger_rounds"), limit=100).records
     assert {r.partition_key.split("|")[1] for r in rounds} == trained  # keys read night|template
+
+
+def test_settings_command_shows_sets_and_refuses_a_bad_value(tmp_path, capsys):
+    data = ["--data", str(tmp_path)]
+    assert main(["settings", *data]) == 0 and "not written yet" in capsys.readouterr().out
+    assert main(["settings", "set", "garments=8", "judge=none", "--template", "vest", *data]) == 0
+    assert "judge: none" in capsys.readouterr().out
+    from pipeline.settings import load_settings
+
+    chosen = load_settings(tmp_path / "settings.yaml")
+    assert (chosen.for_template("vest").garments, chosen.for_template("hoodie").garments) == (8, 100)
+    with pytest.raises(SystemExit, match="settings.yaml: invalid settings"):
+        main(["settings", "set", "demonstrations=-2", *data])
+    with pytest.raises(SystemExit, match="KEY=VALUE"):
+        main(["settings", "set", "garments", *data])
 
 
 def test_sim_command_writes_frames_and_pictures(tmp_path):

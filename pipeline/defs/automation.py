@@ -7,6 +7,7 @@ import dagster as dg
 
 from .partitions import template_partitions
 from .resources import TemplatesResource
+from .run_tags import CPU_RUN_TAGS
 from .templates_sync import template_changes
 
 # Re-run a partition when its template's content changes, when the code version changes, or when it is new.
@@ -22,6 +23,20 @@ meshes_automation = (
     & ~dg.AutomationCondition.in_progress()
 ).with_label("template_content_changed")
 
+# Demonstrations follow an edit of what they were made from, but are never started by automation for a partition
+# nobody materialized (a mode, a new template): episodes cost minutes each, so the first dataset is the user's call.
+# Policies, DAgger rounds and keypoint models have no condition at all: manual or scheduled, shown stale meanwhile.
+demonstrations_automation = (
+    (
+        dg.AutomationCondition.any_deps_match(dg.AutomationCondition.data_version_changed())
+        | dg.AutomationCondition.code_version_changed()
+    ).since_last_handled()
+    & ~dg.AutomationCondition.missing()
+    & ~dg.AutomationCondition.any_deps_missing()
+    & ~dg.AutomationCondition.any_deps_in_progress()
+    & ~dg.AutomationCondition.in_progress()
+).with_label("upstream_changed_after_first_run")
+
 
 @dg.sensor(minimum_interval_seconds=10, default_status=dg.DefaultSensorStatus.RUNNING)
 def template_file_sensor(context: dg.SensorEvaluationContext, templates: TemplatesResource) -> dg.SensorResult:
@@ -36,4 +51,5 @@ automation_sensor = dg.AutomationConditionSensorDefinition(
     target=dg.AssetSelection.all(),
     default_status=dg.DefaultSensorStatus.RUNNING,
     minimum_interval_seconds=15,
+    run_tags=CPU_RUN_TAGS,  # it re-runs meshes, textures, garments and demonstrations: CPU stages
 )

@@ -38,10 +38,20 @@ from stages.learning.dagger import (
 )
 from stages.learning.evaluate import RolloutConfig
 
+from .checks import (
+    DATASET_VALID,
+    dataset_check,
+    evaluation_check_spec,
+    nothing_to_check,
+    policy_check_spec,
+    policy_checkpoint_check,
+    spec,
+)
 from .learning import PolicyEvaluationConfig, evaluate_on_held_out, policies
 from .outputs import versioned_output
 from .partitions import template_partitions
-from .resources import StoreResource, TemplatesResource
+from .resources import ExecutorResource, StoreResource, TemplatesResource
+from .run_tags import GPU_RUN_TAGS
 
 NIGHTS_START = "2026-12-01"
 nights = dg.DailyPartitionsDefinition(start_date=NIGHTS_START)
@@ -106,9 +116,11 @@ class DaggerRoundConfig(dg.Config):
     code_version=DAGGER_CODE_VERSION,
     group_name="learning",
     kinds={"lerobot", "pytorch"},
+    check_specs=[spec(DATASET_VALID, "dagger_rounds", "the round's LeRobot dataset passes validate_dataset"),
+                 policy_check_spec("dagger_rounds")],
 )  # fmt: skip
 def dagger_rounds(context: dg.AssetExecutionContext, config: DaggerRoundConfig, store: StoreResource,
-                  templates: TemplatesResource):  # fmt: skip
+                  templates: TemplatesResource, executor: ExecutorResource):  # fmt: skip
     """One KG-DAgger round: the template's latest policy M_i rolled out on its training garments, failed grasps
     recovered by the expert, the successful episodes written as `<data>/datasets/kg_dagger/<template>/<night>`,
     and M_i+1 trained on the base demonstrations plus every round so far (a round that kept nothing trains nothing:
@@ -126,7 +138,7 @@ def dagger_rounds(context: dg.AssetExecutionContext, config: DaggerRoundConfig, 
                           expert_takes_stalls=config.expert_takes_stalls)  # fmt: skip
     request = DaggerRoundRequest(Path(parent["path"]), garments, config.attempts_per_keep * config.keep, round_index,
                                  zlib.crc32(f"{template}/{night}".encode()), config.workers, config.keep, dagger,
-                                 parent["id"])  # fmt: skip
+                                 parent["id"], executor=executor.executor())  # fmt: skip
     summary = run_dagger_round(root, request, artifact_store, progress=sys.stderr.isatty(),
                                partition=template, run_id=context.run.run_id)  # fmt: skip
     metadata = {
@@ -137,7 +149,10 @@ def dagger_rounds(context: dg.AssetExecutionContext, config: DaggerRoundConfig, 
     if not round_episodes(root):  # nothing to learn from: the parent stays the current policy
         context.log.warning(f"round {round_index} of {template} kept no episode in {summary.attempted} rollouts of "
                             f"{parent['id']}; no new policy")  # fmt: skip
-        return versioned_output([parent["id"]], parent["id"], metadata | {"new_policy": False})
+        yield versioned_output([parent["id"]], parent["id"], metadata | {"new_policy": False})
+        yield nothing_to_check(DATASET_VALID, "the round kept no episode: no dataset")
+        yield policy_checkpoint_check(Path(artifact_store.local_path(parent["path"])))
+        return
     datasets = [d["root"] for d in read_config(parent["path"])["datasets"]]
     datasets = [*dict.fromkeys([*datasets, str(root)])]  # the parent's data (base + earlier rounds) and this round
     preset = PRESETS[config.preset].with_train(steps=config.steps,
@@ -148,7 +163,9 @@ def dagger_rounds(context: dg.AssetExecutionContext, config: DaggerRoundConfig, 
         tuple(datasets), {"dagger_round": round_index, "night": night, "rolled_out": parent["id"]},
     ), template, context.run.run_id, progress=sys.stderr.isatty())  # fmt: skip
     metadata |= {"new_policy": True, "policy": dg.MetadataValue.path(row["path"]), "episodes_trained_on": row["episodes"]}
-    return versioned_output([row["id"]], row["id"], metadata)
+    yield versioned_output([row["id"]], row["id"], metadata)
+    yield dataset_check(root)
+    yield policy_checkpoint_check(Path(artifact_store.local_path(row["path"])))
 
 
 @dg.asset(
@@ -157,18 +174,21 @@ def dagger_rounds(context: dg.AssetExecutionContext, config: DaggerRoundConfig, 
     code_version=EVALUATION_CODE_VERSION,
     group_name="learning",
     kinds={"parquet", "mp4"},
+    check_specs=[evaluation_check_spec("dagger_evaluations")],
 )
 def dagger_evaluations(context: dg.AssetExecutionContext, config: PolicyEvaluationConfig, store: StoreResource,
-                       templates: TemplatesResource, dagger_rounds: list):  # fmt: skip
+                       templates: TemplatesResource, executor: ExecutorResource, dagger_rounds: list):  # fmt: skip
     """The round's policy on held-out garments: its success rate (plotted across rounds in the UI) and interval."""
     template = context.partition_key.keys_by_dimension["template"]
     artifact_store = store.store()
     policy_row = artifact_store.manifest("policies").rows(dagger_rounds)[0]
     round_index = json.loads(policy_row["params_json"]).get("dagger_round", 0)  # 0: M_0 (no round kept anything)
-    return evaluate_on_held_out(context, config, artifact_store, templates, template, policy_row, round=round_index)
+    yield from evaluate_on_held_out(context, config, artifact_store, templates, executor, template, policy_row,
+                                    round=round_index)  # fmt: skip
 
 
-nightly_round_job = dg.define_asset_job("nightly_dagger_round", selection=[dagger_rounds, dagger_evaluations])
+nightly_round_job = dg.define_asset_job("nightly_dagger_round", selection=[dagger_rounds, dagger_evaluations],
+                                        tags=GPU_RUN_TAGS)  # the round trains M_i+1  # fmt: skip
 
 
 @dg.schedule(job=nightly_round_job, cron_schedule="0 2 * * *",

@@ -9,10 +9,12 @@ from stages.garments.generate import MeshSetRequest, generate_meshes
 from stages.garments.mesh import MESH_CODE_VERSION, MeshConfig
 from stages.garments.verify import verify_mesh_rows
 
+from ..settings import run_or_setting
 from .automation import meshes_automation
+from .checks import MESHES_VALID, spec
 from .outputs import save_preview, versioned_output
 from .partitions import template_partitions
-from .resources import StoreResource, TemplatesResource
+from .resources import SettingsResource, StoreResource, TemplatesResource
 from .templates_sync import TEMPLATES_KEY
 
 garment_templates = dg.AssetSpec(
@@ -23,15 +25,13 @@ garment_templates = dg.AssetSpec(
     description="Editable garment template files (one partition per file), observed by `template_file_sensor`.",
 )
 
-MESHES_VALID_CHECK = "meshes_valid"
-
 
 class MeshesConfig(dg.Config):
-    """Run config of ``garment_meshes``."""
+    """Run config of ``garment_meshes``; a field left unset takes the project setting of the partition."""
 
-    count: int = 100
-    edge_length_m: float = MeshConfig.edge_length_m  # target mesh edge length, metres (the resolution knob)
-    seed: int = 0
+    count: int | None = None  # garments; default: the `garments` setting
+    edge_length_m: float | None = None  # target mesh edge length, metres (the resolution knob)
+    seed: int | None = None
     previews: bool = True
 
 
@@ -42,20 +42,25 @@ class MeshesConfig(dg.Config):
     group_name="garments",
     kinds={"numpy", "parquet"},
     automation_condition=meshes_automation,
-    check_specs=[dg.AssetCheckSpec(MESHES_VALID_CHECK, asset="garment_meshes", blocking=True)],
+    check_specs=[spec(MESHES_VALID, "garment_meshes", "every mesh passes verify_mesh_rows (open3d manifoldness, "
+                      "openings, layers, angles, keypoints)", blocking=True)],
 )
 def garment_meshes(
-    context: dg.AssetExecutionContext, config: MeshesConfig, store: StoreResource, templates: TemplatesResource
+    context: dg.AssetExecutionContext, config: MeshesConfig, store: StoreResource, templates: TemplatesResource,
+    settings: SettingsResource,
 ):
     """Two-layer garment meshes sampled from one template: OBJ + arrays + annotations per garment.
 
     Its value (kept by Dagster's IO manager) is the list of mesh ids, which downstream assets read."""
     artifact_store = store.store()
+    chosen = settings.for_template(context.partition_key)
+    count, seed = run_or_setting(config.count, chosen.garments), run_or_setting(config.seed, chosen.seed)
+    edge_length_m = run_or_setting(config.edge_length_m, chosen.edge_length_m)
     request = MeshSetRequest(
         template_path=templates.path(context.partition_key),
-        count=config.count,
-        seed=config.seed,
-        config=MeshConfig(edge_length_m=config.edge_length_m),
+        count=count,
+        seed=seed,
+        config=MeshConfig(edge_length_m=edge_length_m),
         previews=config.previews,
         partition=context.partition_key,
         run_id=context.run.run_id,
@@ -72,11 +77,12 @@ def garment_meshes(
         "min_angle_deg": round(min(r["min_angle_deg"] for r in rows), 2),
         "manifest": dg.MetadataValue.path(f"{artifact_store.root}/manifests/meshes"),
         "first_mesh": dg.MetadataValue.path(rows[0]["path"]),
+        "settings": dg.MetadataValue.json({"garments": count, "seed": seed, "edge_length_m": edge_length_m}),
     }
     if result.grid_png is not None:
         metadata |= save_preview(artifact_store, "garment_meshes", context.partition_key, result.grid_png)
     check = dg.AssetCheckResult(
-        check_name=MESHES_VALID_CHECK,
+        check_name=MESHES_VALID,
         passed=not problems,
         metadata={
             "checked": len(rows),

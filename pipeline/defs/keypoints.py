@@ -18,16 +18,19 @@ from stages.keypoints.artifacts import (
     unfiltered_twins,
 )
 from stages.keypoints.checkpoint import DETECTOR_CODE_VERSION
+from stages.keypoints.coco import ANNOTATIONS
 from stages.keypoints.config import PRESETS, CaptureConfig
 from stages.keypoints.dataset import KEYPOINT_DATA_CODE_VERSION
 
+from ..settings import run_or_setting
+from .checks import COCO_LOADS, KEYPOINT_VISIBILITY, coco_check, spec, visibility_check
 from .outputs import thumbnail_markdown, versioned_output
 from .partitions import template_partitions
-from .resources import StoreResource, TemplatesResource
+from .resources import ExecutorResource, SettingsResource, StoreResource, TemplatesResource
 
 
 class KeypointImagesConfig(dg.Config):
-    images: int = 480
+    images: int | None = None  # default: the `keypoint_images` setting of the partition
     judge: str = "heuristic"  # heuristic: the judged garments ("Ours"); none: the same meshes, random textures
     width_px: int = CaptureConfig().width_px
     height_px: int = CaptureConfig().height_px
@@ -46,9 +49,13 @@ def _picture(path: str, name: str, width_px: int = 700) -> dict:
     code_version=KEYPOINT_DATA_CODE_VERSION,
     group_name="keypoints",
     kinds={"coco", "jpeg"},
+    check_specs=[spec(COCO_LOADS, "keypoint_images", "pycocotools reads annotations.json; every image exists",
+                      blocking=True),
+                 spec(KEYPOINT_VISIBILITY, "keypoint_images", "visible / hidden / unlabelled counts per channel")],
 )
 def keypoint_images(context: dg.AssetExecutionContext, config: KeypointImagesConfig, store: StoreResource,
-                    templates: TemplatesResource, garments: list):  # fmt: skip
+                    templates: TemplatesResource, settings: SettingsResource, executor: ExecutorResource,
+                    garments: list):  # fmt: skip
     """This template's garments deformed in the simulator and rendered from random cameras, labelled as COCO
     keypoints (visible, hidden by the depth test, out of frame). Parents: the garments."""
     artifact_store = store.store()
@@ -56,8 +63,9 @@ def keypoint_images(context: dg.AssetExecutionContext, config: KeypointImagesCon
     if config.judge == "none":
         rows = unfiltered_twins(artifact_store, rows, context.partition_key, context.run.run_id)
     capture = CaptureConfig(width_px=config.width_px, height_px=config.height_px)
-    request = DatasetArtifactRequest(templates.path(context.partition_key), rows, config.images, capture, config.seed,
-                                     config.workers, config.judge)  # fmt: skip
+    images = run_or_setting(config.images, settings.for_template(context.partition_key).keypoint_images)
+    request = DatasetArtifactRequest(templates.path(context.partition_key), rows, images, capture, config.seed,
+                                     config.workers, config.judge, executor=executor.executor())  # fmt: skip
     row = dataset_artifact(artifact_store, request, context.partition_key, context.run.run_id, sys.stderr.isatty())
     from stages.keypoints.viewer import label_grid
 
@@ -67,7 +75,10 @@ def keypoint_images(context: dg.AssetExecutionContext, config: KeypointImagesCon
         "garments": row["garments"], "visible_fraction": round(row["visible_fraction"], 3),
         "hidden_fraction": round(row["hidden_fraction"], 3), "images_per_second": round(row["images_per_second"], 2),
     } | _picture(str(grid), "labels")  # fmt: skip
-    return versioned_output([row["id"]], row["id"], metadata)
+    yield versioned_output([row["id"]], row["id"], metadata)
+    annotations = artifact_store.local_path(row["path"]) / ANNOTATIONS
+    yield coco_check(annotations)
+    yield visibility_check(annotations)
 
 
 class KeypointModelConfig(dg.Config):
@@ -122,7 +133,7 @@ class KeypointEvaluationConfig(dg.Config):
     kinds={"json", "png"},
 )
 def keypoint_evaluations(context: dg.AssetExecutionContext, config: KeypointEvaluationConfig, store: StoreResource,
-                         templates: TemplatesResource, keypoint_models: list):  # fmt: skip
+                         templates: TemplatesResource, executor: ExecutorResource, keypoint_models: list):  # fmt: skip
     """The detector scored on keypoint images of held-out garments: mAP_{4,8}, AKD, misses, overlays."""
     artifact_store = store.store()
     detector = artifact_store.manifest("keypoint_models").rows(keypoint_models)[0]
@@ -131,7 +142,7 @@ def keypoint_evaluations(context: dg.AssetExecutionContext, config: KeypointEval
                                config.edge_length_m, context.partition_key, context.run.run_id)  # fmt: skip
     capture = CaptureConfig(width_px=config.width_px, height_px=config.height_px)
     request = DatasetArtifactRequest(template, held_out, config.images, capture, config.seed, config.workers,
-                                     config.judge)  # fmt: skip
+                                     config.judge, executor=executor.executor())  # fmt: skip
     dataset = dataset_artifact(artifact_store, request, context.partition_key, context.run.run_id)
     row = evaluation_artifact(artifact_store, detector, dataset, context.partition_key, context.run.run_id)
     metadata = {

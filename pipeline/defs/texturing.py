@@ -8,18 +8,22 @@ import dagster as dg
 from stages.texturing.combine import TexturingConfig
 from stages.texturing.generate import TEXTURING_CODE_VERSION, TexturingRequest, make_garments, make_texture_candidates
 
+from ..settings import run_or_setting
 from .automation import meshes_automation
+from .checks import TEXTURE_SCORES, spec, texture_scores_check
 from .outputs import save_preview, versioned_output
 from .partitions import template_partitions
-from .resources import StoreResource, TexturingProvidersResource
+from .resources import SettingsResource, StoreResource, TexturingProvidersResource
 
 
 class TextureCandidatesConfig(dg.Config):
-    candidates: int = TexturingConfig.candidates  # K textures per mesh
+    """A field left unset takes the project setting of the partition."""
+
+    candidates: int | None = None  # K textures per mesh; default: the `texture_candidates` setting
     atlas_px: int = TexturingConfig.atlas_px
     view_width_px: int = TexturingConfig.view_width_px
     view_height_px: int = TexturingConfig.view_height_px
-    seed: int = 0
+    seed: int | None = None
 
 
 @dg.asset(
@@ -28,21 +32,27 @@ class TextureCandidatesConfig(dg.Config):
     group_name="garments",
     kinds={"png", "parquet"},
     automation_condition=meshes_automation,
+    check_specs=[spec(TEXTURE_SCORES, "texture_candidates", "one judge score in [0, 100] per candidate, a valid "
+                      "chosen index")],
 )
 def texture_candidates(
     context: dg.AssetExecutionContext,
     config: TextureCandidatesConfig,
     store: StoreResource,
     texturing: TexturingProvidersResource,
+    settings: SettingsResource,
     garment_meshes: list,
 ):
-    """K described and painted textures per mesh, each rendered on it and scored; all scores recorded."""
+    """K described and painted textures per mesh (the providers the project settings choose for the template),
+    each rendered on it and scored; all scores recorded."""
     artifact_store = store.store()
-    providers = texturing.providers()
+    chosen = settings.for_template(context.partition_key)
+    providers = texturing.providers(chosen)
+    candidates = run_or_setting(config.candidates, chosen.texture_candidates)
     request = TexturingRequest(
         mesh_rows=artifact_store.manifest("meshes").rows(garment_meshes),
-        config=TexturingConfig(config.candidates, config.atlas_px, config.view_width_px, config.view_height_px),
-        seed=config.seed,
+        config=TexturingConfig(candidates, config.atlas_px, config.view_width_px, config.view_height_px),
+        seed=run_or_setting(config.seed, chosen.seed),
         partition=context.partition_key,
         run_id=context.run.run_id,
     )
@@ -62,7 +72,8 @@ def texture_candidates(
         metadata["failures"] = dg.MetadataValue.json([f["error"] for f in result.failures[:10]])
     if result.grid_png is not None:
         metadata |= save_preview(artifact_store, "texture_candidates", context.partition_key, result.grid_png)
-    return versioned_output([r["id"] for r in result.rows], result.digest("candidates"), metadata)
+    yield versioned_output([r["id"] for r in result.rows], result.digest("candidates"), metadata)
+    yield texture_scores_check(result.rows)
 
 
 @dg.asset(

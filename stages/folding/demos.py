@@ -206,6 +206,22 @@ class DemoRequest:
             raise ValueError(f"keep: {self.keep} must be at least 1 (or None: keep every success)")
 
 
+def dataset_folder(data_root: Path | str, mode: str, template: str, template_version: str) -> Path:
+    """Where a template's demonstrations of one mode live: one LeRobot dataset per template version
+    (``template_version`` is the template snapshot's artifact id), so that episodes of an edited template never
+    land beside the old version's: ``<data>/datasets/<mode>/<template>/<template version>``."""
+    return Path(data_root) / "datasets" / mode / template / template_version
+
+
+def template_version_of(store: ArtifactStore, garment_rows: list[dict]) -> str:
+    """The template snapshot (artifact id) the garments were made from; they must share one."""
+    meshes = store.manifest("meshes").rows(sorted({r["mesh_id"] for r in garment_rows}))
+    versions = sorted({m["parent_ids"][0] for m in meshes})
+    if len(versions) != 1:
+        raise ValueError(f"garments of one dataset must come from one template version, got {versions or 'none'}")
+    return versions[0]
+
+
 def garment_folders(store: ArtifactStore, rows: list[dict]) -> list[tuple[str, str]]:
     """(garment id, folder) of ``garments`` manifest rows, for :class:`DemoRequest`.
 

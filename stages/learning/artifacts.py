@@ -14,6 +14,7 @@ from pathlib import Path
 from pydantic_core import to_jsonable_python
 
 from stages.executor import POOL, Executor
+from stages.folding.demos import dataset_folder
 from storage import ArtifactStore, artifact_id, canonical_json, content_hash
 
 from .checkpoint import CONFIG, LOSS_CURVE, POLICY_CODE_VERSION, WEIGHTS, read_config
@@ -32,9 +33,10 @@ class PolicyRequest:
     category: str
     preset_name: str
     preset: Preset
-    modes: tuple[str, ...] = ("perfect",)  # demonstration datasets trained on: <root>/datasets/<mode>/<template>
+    modes: tuple[str, ...] = ("perfect",)  # demonstration datasets trained on (stages.folding.demos.dataset_folder)
     datasets: tuple[str, ...] = ()  # these dataset folders instead of the modes' (a DAgger round's M_i)
     extra: dict = field(default_factory=dict)  # more of what decides the policy (a round's index), in its params
+    template_version: str = ""  # the template snapshot whose demonstration datasets the modes name
 
 
 def _local_root(store: ArtifactStore) -> Path:
@@ -44,12 +46,13 @@ def _local_root(store: ArtifactStore) -> Path:
     return Path(store.root)
 
 
-def dataset_roots(store: ArtifactStore, template: str, modes: tuple[str, ...]) -> list[Path]:
-    roots = [_local_root(store) / "datasets" / m / template for m in modes]
+def dataset_roots(store: ArtifactStore, template: str, modes: tuple[str, ...], template_version: str) -> list[Path]:
+    """The modes' demonstration datasets of this template version (those that exist; at least one)."""
+    roots = [dataset_folder(_local_root(store), m, template, template_version) for m in modes]
     found = [r for r in roots if (r / "meta" / "info.json").is_file()]
     if not found:
-        raise FileNotFoundError(f"no demonstration dataset for {template} ({', '.join(map(str, roots))}): "
-                                f"materialize demonstrations first")  # fmt: skip
+        raise FileNotFoundError(f"no demonstration dataset for {template} at its current version "
+                                f"({', '.join(map(str, roots))}): materialize demonstrations first")  # fmt: skip
     return found
 
 
@@ -57,7 +60,8 @@ def train_policy_artifact(store: ArtifactStore, request: PolicyRequest, partitio
                           run_id: str | None = None, progress: bool = False) -> dict:  # fmt: skip
     """Train (or find) the policy of ``request`` and return its ``policies`` manifest row (parents: the
     episodes of the datasets it trained on)."""
-    roots = [Path(d) for d in request.datasets] or dataset_roots(store, request.template, request.modes)
+    roots = [Path(d) for d in request.datasets] or dataset_roots(store, request.template, request.modes,
+                                                                 request.template_version)  # fmt: skip
     episodes = store.manifest("demonstrations").read({"dataset_root": [str(r.resolve()) for r in roots]})
     parents = sorted(episodes.column("id").to_pylist())
     params = {"preset": request.preset_name, "policy": request.preset.policy.model_dump(mode="json"),

@@ -5,6 +5,7 @@ import dagster as dg
 import pytest
 
 from pipeline.definitions import build_definitions
+from pipeline.defs.checks import COCO_LOADS, KEYPOINT_VISIBILITY
 from pipeline.defs.garments import garment_meshes, garment_templates
 from pipeline.defs.keypoints import keypoint_evaluations, keypoint_images, keypoint_models
 from pipeline.defs.templates_sync import sync_templates
@@ -32,6 +33,10 @@ def test_keypoint_assets_from_garments_to_a_held_out_evaluation(tmp_path):
         result = dg.materialize(ASSETS, selection=ASSETS[1:], partition_key="vest", instance=instance,
                                 resources=resources, run_config={"ops": ops})  # fmt: skip
         assert result.success
+        checks = {c.check_name: c for c in result.get_asset_check_evaluations()
+                  if c.asset_key == dg.AssetKey("keypoint_images")}  # fmt: skip
+        assert set(checks) == {COCO_LOADS, KEYPOINT_VISIBILITY} and checks[COCO_LOADS].passed
+        assert "per_channel" in checks[KEYPOINT_VISIBILITY].metadata
         metadata = result.asset_materializations_for_node("keypoint_evaluations")[0].metadata
         assert 0.0 <= metadata["map_4_8"].value <= 1.0 and "overlays" in metadata
     store = ArtifactStore(root)

@@ -2,6 +2,7 @@
 evaluation on held-out garments, with manifests whose lineage reaches back to the template."""
 
 import json
+import shutil
 from pathlib import Path
 
 import dagster as dg
@@ -9,6 +10,17 @@ import pyarrow.parquet as pq
 import pytest
 
 from pipeline.definitions import build_definitions
+from pipeline.defs.checks import (
+    DATASET_VALID,
+    DEMO_SUCCESS_RATE,
+    MESHES_VALID,
+    POLICY_LOADS,
+    SUCCESS_INTERVAL,
+    TEXTURE_SCORES,
+    dataset_check,
+    evaluation_interval_check,
+    policy_checkpoint_check,
+)
 from pipeline.defs.demonstrations import demonstrations
 from pipeline.defs.garments import garment_meshes, garment_templates
 from pipeline.defs.learning import policies, policy_evaluations
@@ -28,6 +40,10 @@ def _materialize(instance, resources, selection, partition, ops):
     return result
 
 
+def _checks(*results) -> dict:
+    return {(c.asset_key.path[-1], c.check_name): c.passed for r in results for c in r.get_asset_check_evaluations()}
+
+
 @pytest.mark.filterwarnings("ignore::UserWarning")
 def test_demonstrations_train_a_policy_that_is_evaluated_on_held_out_garments(tmp_path):
     root = str(tmp_path / "data")
@@ -35,16 +51,22 @@ def test_demonstrations_train_a_policy_that_is_evaluated_on_held_out_garments(tm
     resources = defs.resources
     with dg.instance_for_test() as instance:
         sync_templates(instance, {"vest": resources["templates"].files()["vest"]})
-        _materialize(instance, resources, [garment_meshes, texture_candidates, garments], "vest",
-                     {"garment_meshes": {"config": {"count": 2, "edge_length_m": COARSE_M, "previews": False}}})
+        made = _materialize(instance, resources, [garment_meshes, texture_candidates, garments], "vest",
+                            {"garment_meshes": {"config": {"count": 2, "edge_length_m": COARSE_M, "previews": False}}})
         demo_key = dg.MultiPartitionKey({"template": "vest", "mode": "perfect"})
-        _materialize(instance, resources, [demonstrations], demo_key,
-                     {"demonstrations": {"config": {"episodes": 3, "width_px": 64, "height_px": 48}}})
-        _materialize(instance, resources, [policies, policy_evaluations], "vest", {
+        demos = _materialize(instance, resources, [demonstrations], demo_key,
+                             {"demonstrations": {"config": {"episodes": 3, "width_px": 64, "height_px": 48}}})
+        learnt = _materialize(instance, resources, [policies, policy_evaluations], "vest", {
             "policies": {"config": {"preset": "tiny", "steps": 6}},
             "policy_evaluations": {"config": {"rollouts": 2, "garments": 1, "workers": 1, "videos": 1,
                                               "max_steps": 12, "edge_length_m": COARSE_M}},
         })  # fmt: skip
+    checks = _checks(made, demos, learnt)
+    assert set(checks) == {
+        ("garment_meshes", MESHES_VALID), ("texture_candidates", TEXTURE_SCORES), ("demonstrations", DATASET_VALID),
+        ("demonstrations", DEMO_SUCCESS_RATE), ("policies", POLICY_LOADS), ("policy_evaluations", SUCCESS_INTERVAL),
+    }  # fmt: skip
+    assert all(passed for key, passed in checks.items() if key != ("demonstrations", DEMO_SUCCESS_RATE)), checks
     store = ArtifactStore(root)
     policy = store.manifest("policies").read().to_pylist()
     evaluation = store.manifest("policy_evaluations").read().to_pylist()
@@ -65,3 +87,14 @@ def test_demonstrations_train_a_policy_that_is_evaluated_on_held_out_garments(tm
     # lineage: evaluation -> policy -> episodes -> garments -> ... -> template
     kinds = {n["kind"] for n in lineage(store, evaluation["id"]).ancestors}
     assert {"policy", "episode", "garment", "mesh", "template"} <= kinds, kinds
+    # the checks fail on what a broken stage or a deleted file leaves: a tampered row, a dataset gone
+    assert not evaluation_interval_check(evaluation | {"successes": 3},
+                                         Path(evaluation["path"]) / "rollouts.parquet").passed  # fmt: skip
+    (dataset,) = policy["dataset_roots"]
+    shutil.rmtree(Path(dataset) / "data")
+    assert not dataset_check(Path(dataset)).passed
+    shutil.rmtree(dataset)
+    broken = policy_checkpoint_check(Path(policy["path"]))
+    assert not broken.passed and broken.metadata["problems"].value == [f"training dataset {dataset} is missing"]
+    (Path(policy["path"]) / "model.safetensors").write_bytes(b"not weights")
+    assert "does not load" in policy_checkpoint_check(Path(policy["path"])).metadata["problems"].value[0]

@@ -5,7 +5,8 @@ import pytest
 
 from pipeline.definitions import build_definitions
 from pipeline.defs.automation import template_file_sensor
-from pipeline.defs.garments import MESHES_VALID_CHECK, garment_meshes, garment_templates
+from pipeline.defs.checks import MESHES_VALID
+from pipeline.defs.garments import garment_meshes, garment_templates
 from pipeline.defs.partitions import template_partitions
 from pipeline.defs.templates_sync import sync_templates, template_changes
 from tests.conftest import TEMPLATE_NAMES
@@ -53,7 +54,7 @@ def test_materialize_one_partition_records_metadata_and_check(setup):
     assert meta["dagster/row_count"].value == 2 and meta["valid"].value == 2
     assert "data:image/jpeg;base64," in meta["preview"].value
     checks = result.get_asset_check_evaluations()
-    assert [(c.check_name, c.passed) for c in checks] == [(MESHES_VALID_CHECK, True)]
+    assert [(c.check_name, c.passed) for c in checks] == [(MESHES_VALID, True)]
     record = instance.get_latest_materialization_event(MESHES)
     assert record.asset_materialization.tags["dagster/code_version"] == garment_meshes.code_versions_by_key[MESHES]
     assert record.asset_materialization.tags["dagster/data_version"].startswith("meshset-")

@@ -1,5 +1,7 @@
 """The texturing assets: meshes -> texture candidates -> garments per template partition, and their automation."""
 
+from pathlib import Path
+
 import dagster as dg
 import pytest
 
@@ -9,6 +11,7 @@ from pipeline.defs.garments import garment_meshes, garment_templates
 from pipeline.defs.resources import TexturingProvidersResource
 from pipeline.defs.templates_sync import sync_templates
 from pipeline.defs.texturing import garments, texture_candidates
+from pipeline.settings import PartitionSettings, update_settings
 
 ASSETS = [garment_templates, garment_meshes, texture_candidates, garments]
 CANDIDATES = dg.AssetKey("texture_candidates")
@@ -54,19 +57,21 @@ def test_one_partition_through_garments(setup):
     assert again.tags["dagster/data_version"] == first.tags["dagster/data_version"]
 
 
-def test_the_no_filter_ablation_is_a_resource_switch(setup):
+def test_the_no_filter_ablation_is_a_per_template_setting(setup):
     defs, instance, _ = setup
-    resources = defs.resources | {"texturing": TexturingProvidersResource(judge="none")}
-    result = _materialize(defs, instance, "vest", resources=resources)
-    meta = result.asset_materializations_for_node("texture_candidates")[0].metadata
-    assert meta["providers"].value["judge"] == "none-random"
+    update_settings(Path(defs.resources["settings"].path), {"judge": "none"}, template="vest")
+    judges = {}
+    for key in ("vest", "hoodie"):
+        meta = _materialize(defs, instance, key).asset_materializations_for_node("texture_candidates")[0].metadata
+        judges[key] = meta["providers"].value["judge"]
+    assert judges == {"vest": "none-random", "hoodie": "heuristic-1"}
 
 
 def test_unknown_provider_is_a_clear_error():
     with pytest.raises(ValueError, match="unknown painter 'stable'"):
-        TexturingProvidersResource(painter="stable").providers()
+        TexturingProvidersResource().providers(PartitionSettings(painter="stable"))
     with pytest.raises(ValueError, match="judge_options_json"):
-        TexturingProvidersResource(judge_options_json="{oops").providers()
+        TexturingProvidersResource(judge_options_json="{oops").providers(PartitionSettings())
 
 
 def test_an_edited_template_flows_down_to_its_garments_only(setup):
