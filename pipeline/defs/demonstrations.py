@@ -88,6 +88,8 @@ def demonstrations(
     failed = [r for r in artifact_store.manifest("failures").read({"stage": DEMOS_STAGE}).to_pylist()
               if r["parent_ids"][0] in ours and r["partition"] == str(context.partition_key)]  # fmt: skip
     lengths = Counter(10 * (r["length"] // 10) for r in kept)
+    older = root.parent.iterdir() if root.parent.is_dir() else []  # the template's earlier versions' datasets
+    superseded = sorted(str(p) for p in older if p.is_dir() and p != root)
     metadata = {
         "dataset": dg.MetadataValue.path(str(root)),
         "dagster/row_count": len(kept),
@@ -98,8 +100,7 @@ def demonstrations(
         "episode_length_histogram": dg.MetadataValue.json({f"{k}-{k + 9}": v for k, v in sorted(lengths.items())}),
         "episodes_per_day_now": round(summary.episodes_per_second * 86400, 1),
         "template_version": version,
-        "superseded_datasets": dg.MetadataValue.json(
-            sorted(str(p) for p in root.parent.iterdir() if p.is_dir() and p != root)),
+        "superseded_datasets": dg.MetadataValue.json(superseded),
         "settings": dg.MetadataValue.json({"episodes": episodes, "seed": seed}),
     }
     if kept:
