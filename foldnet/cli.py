@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import signal
 import socket
 import sys
 import time
@@ -142,6 +143,9 @@ def cmd_ui(args: argparse.Namespace) -> int:
     ]
     # exec, not a child: a supervisor's SIGTERM (or Ctrl-C) then reaches `dagster dev` itself, which shuts its
     # webserver, daemon and code server down; a foldnet parent would die and leave them holding the port
+    # a shell that started us in the background ignores SIGINT, and `dagster dev` then ignores SIGTERM too: restore
+    # the default so that a supervisor can stop it
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
     os.execve(sys.executable, command, os.environ | {"DAGSTER_HOME": str(home)})
 
 
