@@ -346,9 +346,25 @@ def cmd_dagger(args: argparse.Namespace) -> int:
 
 
 def cmd_experiment(args: argparse.Namespace) -> int:
-    from foldnet.experiments import demo_methods_experiment, policy_experiment
+    from foldnet.experiments import demo_methods_experiment, monitor_audit_experiment, policy_experiment
     from storage import resolve_data_root
 
+    if args.name == "monitor-audit":
+        if not args.policy:
+            raise SystemExit("foldnet experiment monitor-audit: --policy is required")
+        try:
+            result = monitor_audit_experiment(Path(resolve_data_root(args.data)), Path(args.policy), Path(args.out),
+                                              args.template, args.count, args.seed, args.workers, args.max_steps,
+                                              executor=executor_of(args))  # fmt: skip
+        except (FileNotFoundError, ValueError) as exc:
+            raise SystemExit(f"foldnet experiment monitor-audit: {exc}") from None
+        m, r = result["matrix"], result["rates"]
+        print(f"{result['grasps']} policy grasps in {result['count']} episodes; monitor good: {m['good']['good']} "
+              f"truly good, {m['good']['bad']} truly bad; failed: {m['failed']['good']} truly good, "
+              f"{m['failed']['bad']} truly bad; unjudged: {sum(m['unjudged'].values())}; false-failure rate "
+              f"{r['false_failure_rate']:.0%}")  # fmt: skip
+        print(f"{args.out}/results.json, monitor_audit.png")
+        return 0
     if args.name == "demo-methods":
         result = demo_methods_experiment(
             Path(resolve_data_root(args.data)), Path(args.out), args.template, args.trajectories, args.eval_count,
@@ -568,8 +584,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=cmd_dagger)
 
     p = sub.add_parser("experiment", help="reproducible experiments; results (JSON + PNG) in --out")
-    p.add_argument("name", choices=["policy", "demo-methods"], help="policy: demonstrations -> a policy -> held-out "
-                   "evaluation; demo-methods: Perfect vs Noised vs KG-DAgger at equal trajectories")  # fmt: skip
+    p.add_argument("name", choices=["policy", "demo-methods", "monitor-audit"], help="policy: demonstrations -> a "
+                   "policy -> held-out evaluation; demo-methods: Perfect vs Noised vs KG-DAgger at equal trajectories; "
+                   "monitor-audit: the keypoint monitor's verdicts on a policy's DAgger grasps against what the "
+                   "simulator held")  # fmt: skip
     _data_flag(p)
     p.add_argument("--out", required=True, help="results folder, e.g. docs/experiments/policy-vest-cpu")
     p.add_argument("--template", default="vest")
@@ -588,6 +606,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--eval-count", type=int, default=100, help="demo-methods: held-out rollouts per arm")
     p.add_argument("--rounds", type=int, default=1, help="demo-methods: KG-DAgger rounds after M_0")
     p.add_argument("--attempts-per-keep", type=int, default=20, help="demo-methods: a round's rollouts per kept one")
+    p.add_argument("--policy", help="monitor-audit: the policy folder rolled out on its training garments")
+    p.add_argument("--count", type=int, default=16, help="monitor-audit: DAgger episodes (starts episode_seed(--seed, i))")
     p.set_defaults(func=cmd_experiment)
 
     p = sub.add_parser("sim", help="drop, drag or half-fold a garment in the cloth simulator; write the frames")

@@ -5,7 +5,10 @@ from __future__ import annotations
 import json
 import shutil
 import time
+from dataclasses import asdict
 from pathlib import Path
+
+import numpy as np
 
 from stages.datasets import validate_dataset
 from stages.executor import POOL, Executor
@@ -13,13 +16,24 @@ from stages.folding.demos import DemoConfig, DemoRequest, garment_folders, gener
 from stages.garments import DEFAULT_TEMPLATES_DIR
 from stages.garments.generate import MeshSetRequest
 from stages.garments.mesh import MeshConfig
-from stages.learning.checkpoint import load_policy, read_config
+from stages.learning.checkpoint import load_policy, read_config, training_garments
 from stages.learning.config import PRESETS
 from stages.learning.dagger import DaggerConfig
 from stages.learning.data import load_demonstrations
 from stages.learning.diagnose import open_loop_error
 from stages.learning.evaluate import EvaluationRequest, RolloutConfig, evaluate_policy
 from stages.learning.loop import DaggerLoopRequest, dagger_loop, train_once
+from stages.learning.monitor_audit import (
+    REST_RADIUS_M,
+    TRUTHS,
+    VERDICTS,
+    GraspRow,
+    audit_rollouts,
+    confusion,
+    follow_sweep,
+    rates,
+    truth_sweep,
+)
 from stages.learning.train import train_policy
 from stages.texturing.generate import textured_garments
 from storage import ArtifactStore
@@ -253,3 +267,106 @@ def _copy_strips(evaluation: Path, out: Path, arm: str) -> None:
 
 
 EXPERIMENTS["demo-methods"] = demo_methods_experiment
+
+
+# ---- foldnet experiment monitor-audit -----------------------------------------------------------------------------
+
+
+def _finite(value):
+    """JSON without Infinity/NaN: non-finite floats as null."""
+    if isinstance(value, float):
+        return value if np.isfinite(value) else None
+    if isinstance(value, dict):
+        return {k: _finite(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_finite(v) for v in value]
+    return value
+
+
+def monitor_audit_experiment(data: Path, policy: Path, out: Path, template: str = "vest", count: int = 16,
+                             seed: int = 0, workers: int = 1, max_steps: int = RolloutConfig().max_steps,
+                             radius_m: float = REST_RADIUS_M, executor: Executor = POOL) -> dict:  # fmt: skip
+    """Are the keypoint monitor's verdicts on a policy's grasps right? ``count`` DAgger episodes of ``policy`` on
+    its training garments (the ``template`` garments of ``data`` it trained on, round robin from starts
+    ``episode_seed(seed, i)``, as a round draws them), every policy grasp recorded with the monitor's verdict and
+    the simulator's ground truth (:mod:`stages.learning.monitor_audit`). ``out`` gets ``results.json`` (the
+    confusion matrix, its rates, a ``follow_m`` sweep and every grasp) and ``monitor_audit.png``."""
+    store = ArtifactStore(data)
+    known = dict(garment_folders(store, store.manifest("garments").read({"template_name": template}).to_pylist()))
+    trained = sorted(training_garments(policy) & set(known))
+    if not trained:
+        raise ValueError(f"none of {policy}'s training garments are {template} garments in {store.root}")
+    started = time.perf_counter()
+    config = DaggerConfig(rollout=RolloutConfig(max_steps=max_steps))
+    episodes = audit_rollouts(str(Path(policy).resolve()), [(g, known[g]) for g in trained], count, seed, workers,
+                              config, radius_m, executor)  # fmt: skip
+    rows = [GraspRow(**{**g, "held_keypoints": tuple(g["held_keypoints"])}) for e in episodes for g in e["grasps"]]
+    matrix = confusion(rows)
+    opened = {}  # rollout -> its first policy close
+    for r in rows:
+        opened[r.rollout] = min(opened.get(r.rollout, r.close_step), r.close_step)
+    first = [r for r in rows if r.close_step == opened[r.rollout]]  # each episode's first grasp (both grippers')
+    result = {
+        "experiment": "monitor-audit", "policy": str(policy), "template": template, "count": count, "seed": seed,
+        "garments": len(trained), "radius_m": radius_m, "monitor": asdict(config.rollout.monitor),
+        "truth": f"good: still closed when judged, holding the keypoint's vertex or one within {radius_m} m of it "
+                 "along the rest mesh's edges", "grasps": len(rows), "matrix": matrix, "rates": rates(matrix),
+        "first_grasps": {"matrix": confusion(first), "rates": rates(confusion(first))},
+        "truth_sweep": truth_sweep(rows), "by_kind": _audit_kinds(rows), "follow_sweep": follow_sweep(rows, (0.04, 0.05, 0.06, 0.08, 0.10, 0.15)),
+        "episodes": [{k: v for k, v in e.items() if k != "grasps"} for e in episodes],
+        "rows": [asdict(r) for r in rows], "seconds": time.perf_counter() - started,
+    }  # fmt: skip
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "results.json").write_text(json.dumps(_finite(result), indent=1))
+    plot_audit(rows, matrix, out / "monitor_audit.png", f"{template}: {len(rows)} policy grasps, {count} episodes")
+    return result
+
+
+def _audit_kinds(rows: list[GraspRow]) -> dict[str, int]:
+    """What the failed verdicts' grasps held: their keypoint, another keypoint, other cloth, nothing; and let go."""
+    failed = [r for r in rows if r.verdict == "failed"]
+    return {
+        "failed_holding_target": sum(r.truth == "good" for r in failed),
+        "failed_let_go_holding_target": sum(not r.closed_at_end and r.target_held_at_close for r in failed),
+        "failed_holding_other_keypoint": sum(r.truth == "bad" and r.target_held_at_close is False
+                                             and bool(r.held_keypoints) for r in failed),
+        "failed_holding_other_cloth": sum(r.truth == "bad" and not r.target_held_at_close and not r.held_keypoints
+                                          and r.held_at_close > 0 for r in failed),
+        "failed_holding_nothing": sum(r.held_at_close == 0 for r in failed),
+        "targets_not_assigned": sum(not r.assigned for r in rows),
+    }  # fmt: skip
+
+
+def plot_audit(rows: list[GraspRow], matrix: dict, path: Path, title: str) -> None:
+    """Left: the confusion matrix as bars (verdict x truth); right: the jaws' distance to the judged keypoint at
+    the close, by verdict and truth."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, (left, right) = plt.subplots(1, 2, figsize=(10, 3.8), dpi=100)
+    x = np.arange(len(VERDICTS))
+    for i, (truth, color) in enumerate(zip(TRUTHS, ("tab:green", "tab:red"))):
+        counts = [matrix[v][truth] for v in VERDICTS]
+        bars = left.bar(x + (i - 0.5) * 0.38, counts, 0.38, color=color, label=f"truly {truth}")
+        left.bar_label(bars)
+    left.set_xticks(x, [f"monitor: {v}" for v in VERDICTS])
+    left.set_ylabel("policy grasps")
+    left.legend()
+    left.set_title(title)
+    bins = np.linspace(0, 0.2, 21)
+    for verdict, truth, color in (("good", "good", "tab:green"), ("failed", "good", "tab:orange"),
+                                  ("failed", "bad", "tab:red"), ("good", "bad", "tab:purple")):  # fmt: skip
+        d = [min(r.jaw_to_target_m, 0.199) for r in rows if r.verdict == verdict and r.truth == truth]
+        if d:
+            right.hist(d, bins, histtype="step", linewidth=2, color=color, label=f"{verdict} / truly {truth} ({len(d)})")
+    right.set_xlabel("jaws to the judged keypoint at the close (m; last bin: farther)")
+    right.set_ylabel("policy grasps")
+    right.legend(title="monitor / truth")
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)
+
+
+EXPERIMENTS["monitor-audit"] = monitor_audit_experiment

@@ -224,6 +224,14 @@ def test_the_demo_methods_experiment_and_the_dagger_commands(tmp_path, capsys):
     assert main(["dagger-round", "--data", str(data), "--policy", str(m0), "--template", "vest", "--count", "1",
                  "--out", str(round_dir), "--max-steps", "6"]) == 0  # fmt: skip
     assert "round 1: " in capsys.readouterr().out
+    # the monitor audited on M_0's grasps (its training garments, as the round)
+    audit = tmp_path / "audit"
+    assert main(["experiment", "monitor-audit", "--data", str(data), "--policy", str(m0), "--template", "vest",
+                 "--count", "1", "--seed", "3", "--max-steps", "6", "--workers", "1", "--out", str(audit)]) == 0
+    audited = json.loads((audit / "results.json").read_text())
+    assert audited["count"] == len(audited["episodes"]) == 1 and (audit / "monitor_audit.png").is_file()
+    assert sum(sum(m.values()) for m in audited["matrix"].values()) == audited["grasps"] == len(audited["rows"])
+    assert "policy grasps in 1 episodes" in capsys.readouterr().out
     with pytest.raises(SystemExit, match="training garments"):
         main(["dagger-round", "--data", str(tmp_path / "empty"), "--policy", str(m0), "--template", "vest",
               "--out", str(tmp_path / "r2")])  # fmt: skip

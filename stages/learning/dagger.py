@@ -20,7 +20,7 @@ import hashlib
 import json
 import time
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import ClassVar, Protocol
 
@@ -45,7 +45,7 @@ from stages.folding.episode import BAD, CORRECT, DEMO_SIM, RECOVERY, RESUMED, UN
 from stages.folding.expert import FoldingExpert, waypoint_action
 from stages.folding.monitor import GraspMonitor
 from stages.folding.observation import environment_state, environment_state_names
-from stages.folding.plans import PARK_M, MotionConfig, assign_grippers
+from stages.folding.plans import MIDPOINT, PARK_M, MotionConfig, assign_grippers, point_of
 from stages.garments.io import load_garment
 from stages.garments.keypoints import DETECTOR_CHANNELS, Category
 from stages.garments.mesh import GarmentMesh
@@ -89,10 +89,73 @@ class Actor(Protocol):
 
 
 @dataclass(frozen=True)
+class PolicyGrasp:
+    """One policy grasp of an episode, as the monitor judged it and as the simulator attached it (recorded with
+    ``run_dagger_episode(..., audit=True)``; :mod:`stages.learning.monitor_audit` compares the two)."""
+
+    gripper: str
+    close_step: int  # the episode step that closed the gripper
+    move_index: int  # the shadow's move pointer at the close
+    target: str  # the keypoint the monitor judged the grasp by
+    assigned: bool  # the shadow's move assigned it to this gripper (False: the keypoint nearest the tip)
+    target_vertices: tuple[int, ...]  # the simulator's vertices of that keypoint (a midpoint's: both keypoints')
+    jaw_to_target_m: float  # where the jaws closed (the tip before the closing step) to the keypoint then
+    jaw_to_target_xy_m: float  # the same in the table plane
+    held_at_close: tuple[int, ...]  # the vertices the gripper attached
+    verdict: str = "unjudged"  # "good" | "failed" | "unjudged" (the episode ended first, or a take-over reset it)
+    took_over: bool = False  # the failed verdict handed control to the expert (up to ``max_recoveries``)
+    end_step: int = -1  # the step the watch ended at (judged, reset or the episode over)
+    closed_at_end: bool = False  # the gripper was still closed then (False: let go before it was judged)
+    held_at_end: tuple[int, ...] = ()  # attached then, after the lift or carry (empty when open)
+    tip_to_target_m: float = float("nan")  # then: the gripper tip to the keypoint (the monitor's follow_m test)
+    rise_m: float = float("nan")  # then: the tip's height above where the grasp closed
+    travel_xy_m: float = float("nan")  # then: the tip's travel across the table since the close
+
+
+class _GraspLog:
+    """The policy grasps being watched and those whose watch ended (``audit`` on: nothing is kept otherwise)."""
+
+    def __init__(self, env: ClothEnv):
+        self.env, self.watched, self.done = env, {}, []
+
+    def closed(self, gripper: str, step: int, move_index: int, target: str, assigned: bool, before: Observation,
+               after: Observation) -> None:  # fmt: skip
+        self.ended(gripper, after, step)  # a watch still open (none should be: opening judges it)
+        jaws = before.grippers[gripper].position
+        gap = point_of(before.keypoints, target) - jaws
+        vertices = sorted({v for k in target.split(MIDPOINT) for v in self.env.keypoint_vertices[k]})
+        self.watched[gripper] = (PolicyGrasp(
+            gripper, step, move_index, target, assigned, tuple(int(v) for v in vertices), float(np.linalg.norm(gap)),
+            float(np.linalg.norm(gap[:2])), _ids(after.grippers[gripper].grasped_vertices),
+        ), after.grippers[gripper].position.copy())  # fmt: skip
+
+    def ended(self, gripper: str, obs: Observation, step: int, verdict: str = "unjudged", took_over: bool = False):
+        if gripper not in self.watched:
+            return
+        grasp, pick = self.watched.pop(gripper)
+        tip = obs.grippers[gripper].position
+        self.done.append(replace(
+            grasp, verdict=verdict, took_over=took_over, end_step=step, closed_at_end=obs.grippers[gripper].closed,
+            held_at_end=_ids(obs.grippers[gripper].grasped_vertices),
+            tip_to_target_m=float(np.linalg.norm(point_of(obs.keypoints, grasp.target) - tip)),
+            rise_m=float(tip[2] - pick[2]), travel_xy_m=float(np.linalg.norm((tip - pick)[:2])),
+        ))  # fmt: skip
+
+    def end_all(self, obs: Observation, step: int) -> None:
+        for g in list(self.watched):
+            self.ended(g, obs, step)
+
+
+def _ids(vertices: np.ndarray) -> tuple[int, ...]:
+    return tuple(int(v) for v in np.asarray(vertices).tolist())
+
+
+@dataclass(frozen=True)
 class DaggerEpisode:
     episode: Episode  # mode "kg_dagger"; ``failures``: grasps the expert took over; ``completed``: shadow done
     actors: np.ndarray  # (T,) str: POLICY or EXPERT per step
     ended: str  # "done" | "stalled" | "max_steps" | "diverged"
+    grasps: tuple[PolicyGrasp, ...] = ()  # every policy grasp, in order of their ends (only with ``audit``)
 
 
 class _Steps:
@@ -121,8 +184,10 @@ class _Steps:
 
 def run_dagger_episode(env: ClothEnv, garment: GarmentMesh, seed: int, actor: Actor,
                        config: DaggerConfig = DaggerConfig(),
-                       on_step: Callable[[Observation], None] | None = None) -> DaggerEpisode:  # fmt: skip
-    """One KG-DAgger episode (see the module's docstring); ``on_step`` sees every observation acted on."""
+                       on_step: Callable[[Observation], None] | None = None,
+                       audit: bool = False) -> DaggerEpisode:  # fmt: skip
+    """One KG-DAgger episode (see the module's docstring); ``on_step`` sees every observation acted on; ``audit``
+    records each policy grasp (:class:`PolicyGrasp`) in the result's ``grasps``."""
     cfg = config.rollout
     obs = env.reset(garment, seed, cfg.reset)
     shadow = FoldingExpert(garment, obs.flipped, cfg.strategy, config.motion)
@@ -134,6 +199,7 @@ def run_dagger_episode(env: ClothEnv, garment: GarmentMesh, seed: int, actor: Ac
     grasped = False  # a grasp of the shadow's current move proved good
     was_closed = {g: False for g in GRIPPERS}
     previous, still, ended = None, 0, "max_steps"
+    log = _GraspLog(env) if audit else None
 
     def execute(action: np.ndarray, stage: int, who: str) -> None:
         nonlocal obs
@@ -148,6 +214,8 @@ def run_dagger_episode(env: ClothEnv, garment: GarmentMesh, seed: int, actor: Ac
         """Open, rise and plan the shadow's move again; False when the shadow has nothing left to redo."""
         for m in monitors.values():
             m.reset()
+        if log is not None:
+            log.end_all(obs, len(steps))
         actor.interrupt()
         action = make_action(obs.grippers["left"].position, False, obs.grippers["right"].position, False)
         execute(action.copy(), RECOVERY, EXPERT)
@@ -155,14 +223,15 @@ def run_dagger_episode(env: ClothEnv, garment: GarmentMesh, seed: int, actor: Ac
         execute(action, RECOVERY, EXPERT)
         return shadow.restart_move(obs) is not None
 
-    def target_of(gripper: str) -> str:
-        """The keypoint a policy grasp is judged by: the shadow move's pick for this gripper, else the nearest."""
+    def target_of(gripper: str) -> tuple[str, bool]:
+        """The keypoint a policy grasp is judged by: the shadow move's pick for this gripper (True), else the
+        nearest (False)."""
         move = shadow.advance(obs)
         assignment = assign_grippers(move, obs.keypoints) if move is not None else {}
         if gripper in assignment:
-            return assignment[gripper]
+            return assignment[gripper], True
         tip = obs.grippers[gripper].position
-        return min(channels, key=lambda n: float(np.linalg.norm(obs.keypoints[n] - tip)))
+        return min(channels, key=lambda n: float(np.linalg.norm(obs.keypoints[n] - tip))), False
 
     while len(steps) < cfg.max_steps:
         if diverged(obs.vertices):
@@ -185,13 +254,16 @@ def run_dagger_episode(env: ClothEnv, garment: GarmentMesh, seed: int, actor: Ac
             action = actor.act(obs)
             if previous is not None:
                 still = still + 1 if target_step_m(action, previous) < cfg.stall_m else 0
-            previous = action
+            previous, before = action, obs
             execute(action, label, POLICY)
             for g in GRIPPERS:
                 now_closed = obs.grippers[g].closed
                 if now_closed and not was_closed[g]:
                     close_step[g] = len(steps) - 1
-                    monitors[g].arm({g: target_of(g)}, {g: obs.grippers[g].position}, obs.keypoints)
+                    target, assigned = target_of(g)
+                    monitors[g].arm({g: target}, {g: obs.grippers[g].position}, obs.keypoints)
+                    if log is not None:
+                        log.closed(g, close_step[g], shadow.move_index, target, assigned, before, obs)
                 elif was_closed[g] and not now_closed and not any(obs.grippers[h].closed for h in GRIPPERS):
                     if grasped:  # the policy let go after a good grasp: the shadow's move is done
                         shadow.move_index += 1
@@ -207,6 +279,11 @@ def run_dagger_episode(env: ClothEnv, garment: GarmentMesh, seed: int, actor: Ac
             if not monitor.armed:
                 continue
             good, failed = monitor.check(obs)
+            if log is not None:
+                for h in good:
+                    log.ended(h, obs, len(steps), "good")
+                for h in failed:
+                    log.ended(h, obs, len(steps), "failed", failures < config.max_recoveries)
             if failed and failures < config.max_recoveries:
                 failures += 1
                 if not recovering:
@@ -216,6 +293,8 @@ def run_dagger_episode(env: ClothEnv, garment: GarmentMesh, seed: int, actor: Ac
                 break
             grasped = grasped or bool(good)
     completed = ended == "done"
+    if log is not None:
+        log.end_all(obs, len(steps))
     park = make_action(PARK_M, False, PARK_M, False)
     settle, pad = (0, 0) if ended == "diverged" else (cfg.settle_steps, config.pad_steps)
     for _ in range(settle):
@@ -233,7 +312,7 @@ def run_dagger_episode(env: ClothEnv, garment: GarmentMesh, seed: int, actor: Ac
         weights=(stages != BAD).astype(np.float32), final_vertices=final, failures=failures, completed=completed,
         padded=pad, diverged=ended == "diverged",
     )  # fmt: skip
-    return DaggerEpisode(episode, np.asarray(steps.actors), ended)
+    return DaggerEpisode(episode, np.asarray(steps.actors), ended, tuple(log.done) if log is not None else ())
 
 
 # ---- a round: rollouts on the policy's training garments, written as a LeRobot dataset ----------------------------
@@ -266,29 +345,41 @@ class _RenderedPolicy:
         self.runner.interrupt()
 
 
+def policy_episode(policy_dir: str, garment_id: str, garment_dir: str, seed: int, config: DaggerConfig,
+                   on_step: Callable[[Observation], None] | None = None,
+                   audit: bool = False) -> tuple[GarmentMesh, DaggerEpisode, float, bool]:  # fmt: skip
+    """A round's episode of the policy on one garment, in this process's rollout context: (the garment, the run,
+    its fold's distance to mesh_gt, whether that is within the success threshold)."""
+    ctx = rollout_context()
+    garment = load_garment(garment_dir)
+    policy = ctx.policy(policy_dir)
+    size = config.rollout.image_size_px
+    sees_images = policy.config.observation == "image"
+
+    def image(obs: Observation) -> np.ndarray | None:
+        return ctx.render(garment, garment_dir, obs, size) if sees_images else None
+
+    actor = _RenderedPolicy(PolicyRunner(policy, garment.category, seed), image)
+    run = run_dagger_episode(ctx.env, garment, seed, actor, config, on_step, audit)
+    episode = run.episode
+    reference = ctx.references.get(ctx.env, garment_id, garment, episode.strategy, episode.flipped)
+    distance, _ = fold_score(episode, reference, config.rollout.metric)
+    return garment, run, distance, bool(np.isfinite(distance) and distance < config.rollout.metric.threshold_m)
+
+
 def dagger_worker(task: DaggerTask) -> EpisodeOutcome:
     """One round episode: roll out, judge against mesh_gt, and for a success render and encode it."""
     ctx, cfg = rollout_context(), task.config
     start = time.perf_counter()
-    garment = load_garment(task.garment_dir)
-    policy = ctx.policy(task.policy_dir)
-    size = cfg.rollout.image_size_px
-    sees_images = policy.config.observation == "image"
-
-    def image(obs: Observation) -> np.ndarray | None:
-        return ctx.render(garment, task.garment_dir, obs, size) if sees_images else None
-
     frames = []
 
     def keep(obs: Observation) -> None:
         frames.append((obs.vertices.astype(np.float32), gripper_poses(obs)))
 
-    actor = _RenderedPolicy(PolicyRunner(policy, garment.category, task.seed), image)
-    run = run_dagger_episode(ctx.env, garment, task.seed, actor, cfg, on_step=keep)
+    garment, run, distance, success = policy_episode(task.policy_dir, task.garment_id, task.garment_dir, task.seed,
+                                                     cfg, on_step=keep)  # fmt: skip
     episode = run.episode
-    reference = ctx.references.get(ctx.env, task.garment_id, garment, episode.strategy, episode.flipped)
-    distance, _ = fold_score(episode, reference, cfg.rollout.metric)
-    success = bool(np.isfinite(distance) and distance < cfg.rollout.metric.threshold_m)
+    size = cfg.rollout.image_size_px
     prepared, ik_failures = None, 0
     if success:
         renderer = ctx.renderer(garment, task.garment_dir, size)
