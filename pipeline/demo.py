@@ -12,6 +12,7 @@ import dagster as dg
 from storage import ArtifactStore
 
 from .definitions import build_definitions
+from .defs.checks import DEMO_SUCCESS_RATE
 from .defs.dagger import dagger_evaluations, dagger_rounds
 from .defs.demonstrations import demonstrations
 from .defs.garments import garment_meshes, garment_templates
@@ -85,8 +86,10 @@ def run_demo(
                 tags=DEMO_TAGS,
             )  # fmt: skip
             meta = demo_run.asset_materializations_for_node("demonstrations")[0].metadata
-            partitions[key] |= {"episodes": meta["dagster/row_count"].value, "attempted": meta["attempted_now"].value,
-                                "dataset": meta["dataset"].value}  # fmt: skip
+            # the success-rate check counts the whole dataset's attempts (a re-run attempts none and keeps them)
+            rate = next(c for c in demo_run.get_asset_check_evaluations() if c.check_name == DEMO_SUCCESS_RATE)
+            partitions[key] |= {"episodes": meta["dagster/row_count"].value, "dataset": meta["dataset"].value,
+                                "attempted": rate.metadata["attempted"].value}  # fmt: skip
             if rollouts and partitions[key]["episodes"]:
                 partitions[key] |= _learn(instance, resources, key, rollouts, edge_length_m)
         if keypoint_images:

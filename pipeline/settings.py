@@ -25,6 +25,7 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError
 from stages.garments.mesh import MeshConfig
 from stages.texturing.combine import TexturingConfig
 from stages.texturing.providers import DEFAULT_DESCRIBER, DEFAULT_JUDGE, DEFAULT_PAINTER
+from storage.atomic import atomic_path
 
 SETTINGS_ENV = "FOLDNET_SETTINGS"
 SETTINGS_FILE = "settings.yaml"
@@ -86,10 +87,9 @@ def load_settings(path: Path) -> ProjectSettings:
 def save_settings(path: Path, settings: ProjectSettings) -> None:
     path.parent.mkdir(parents=True, exist_ok=True)
     body = {"defaults": settings.defaults.model_dump(), "templates": settings.templates}
-    tmp = path.with_suffix(".tmp")
-    tmp.write_text("# FoldNet project settings: what each template partition gets (see `foldnet settings`).\n"
-                   + yaml.safe_dump(body, sort_keys=False))  # fmt: skip
-    os.replace(tmp, path)
+    with atomic_path(path) as tmp:  # a crash mid-write leaves the old file, never half a new one
+        tmp.write_text("# FoldNet project settings: what each template partition gets (see `foldnet settings`).\n"
+                       + yaml.safe_dump(body, sort_keys=False))  # fmt: skip
 
 
 def update_settings(path: Path, values: dict, template: str | None = None) -> ProjectSettings:

@@ -61,7 +61,8 @@ def policies(context: dg.AssetExecutionContext, config: PolicyConfig, store: Sto
     current = load_template(templates.path(template))
     request = PolicyRequest(template, Category(current.category).value, config.preset, chosen, tuple(config.modes),
                             template_version=template_artifact_id(current))  # fmt: skip
-    row = train_policy_artifact(store.store(), request, context.partition_key, context.run.run_id,
+    artifact_store = store.store()
+    row = train_policy_artifact(artifact_store, request, context.partition_key, context.run.run_id,
                                 progress=sys.stderr.isatty())  # fmt: skip
     metadata = {
         "policy": dg.MetadataValue.path(row["path"]), "preset": row["preset"], "observation": row["observation"],
@@ -72,7 +73,7 @@ def policies(context: dg.AssetExecutionContext, config: PolicyConfig, store: Sto
     with open(f"{row['path']}/loss_curve.png", "rb") as f:
         metadata["loss_curve"] = dg.MetadataValue.md(thumbnail_markdown(f.read(), width_px=600))
     yield versioned_output([row["id"]], row["id"], metadata)
-    yield policy_checkpoint_check(Path(store.store().local_path(row["path"])))
+    yield policy_checkpoint_check(Path(artifact_store.local_path(row["path"])))
 
 
 class PolicyEvaluationConfig(dg.Config):
