@@ -498,8 +498,10 @@ def _ms_per_chunk(policy, obs: dict, repeats: int) -> float:
 def bench_policy(rollouts: int = 4, workers: int = 2) -> dict:
     """Policy inference and closed-loop evaluation speed. ``ms_per_chunk_*``: one action chunk (DDIM with the
     preset's steps, batch 1; one thread with the denoiser on ONNX Runtime as in the rollout workers, ``_torch``
-    the same in PyTorch, ``_all_threads`` PyTorch on every thread): the ``cpu`` keypoints policy
-    (a t-shirt's 42 keypoint numbers) and the ``paper`` image policy (2 frames at 224x224). ``rollouts_per_hour``:
+    the same in PyTorch, ``_all_threads`` PyTorch on every thread) of the ``cpu`` preset's network in both
+    observation modes: keypoints (a t-shirt's 42 keypoint numbers) and image (ResNet-18 on 2 frames at 224x224);
+    ``_image_paper``: the ``paper`` preset's image policy, whose 306M-parameter U-Net reads about 1.2 GB of weights
+    per denoising pass, bound by memory bandwidth on a CPU (a GPU model). ``rollouts_per_hour``:
     ``rollouts`` vest rollouts of an untrained ``cpu`` policy on ``workers`` processes; an untrained policy never
     stalls, so each runs to the 300-step cut-off: the worst case, start-up included."""
     import torch
@@ -511,20 +513,24 @@ def bench_policy(rollouts: int = 4, workers: int = 2) -> dict:
     from stages.simulation.action import ACTION_DIM
 
     keypoints = DiffusionPolicy(PRESETS["cpu"].policy, _policy_stats(42)).eval()
-    image = DiffusionPolicy(PRESETS["paper"].policy, _policy_stats(0)).eval()
+    image = DiffusionPolicy(PRESETS["cpu"].policy.model_copy(update={"observation": "image"}), _policy_stats(0)).eval()
+    paper = DiffusionPolicy(PRESETS["paper"].policy, _policy_stats(0)).eval()
     kp_obs = {"state": torch.zeros(1, 2, ACTION_DIM), "environment_state": torch.zeros(1, 2, 42)}
     img_obs = {"state": torch.zeros(1, 2, ACTION_DIM), "image": torch.zeros(1, 2, 3, 224, 224, dtype=torch.uint8)}
     threads = torch.get_num_threads()
     out = {"benchmark": "policy", "ddim_steps": PRESETS["cpu"].policy.inference_steps, "threads": threads}
     out["ms_per_chunk_keypoints_all_threads"] = _ms_per_chunk(keypoints, kp_obs, 20)
-    out["ms_per_chunk_image_all_threads"] = _ms_per_chunk(image, img_obs, 3)
+    out["ms_per_chunk_image_all_threads"] = _ms_per_chunk(image, img_obs, 10)
+    out["ms_per_chunk_image_paper_all_threads"] = _ms_per_chunk(paper, img_obs, 3)
     torch.set_num_threads(1)
     try:  # the rollout workers' way: one thread, the denoiser on ONNX Runtime; and plain PyTorch
         out["ms_per_chunk_keypoints_torch"] = _ms_per_chunk(keypoints, kp_obs, 20)
-        out["ms_per_chunk_image_torch"] = _ms_per_chunk(image, img_obs, 3)
+        out["ms_per_chunk_image_torch"] = _ms_per_chunk(image, img_obs, 10)
+        out["ms_per_chunk_image_paper_torch"] = _ms_per_chunk(paper, img_obs, 3)
         out["ms_per_chunk_keypoints"] = _ms_per_chunk(on_onnx_runtime(keypoints), kp_obs, 20)
-        out["ms_per_chunk_image"] = _ms_per_chunk(on_onnx_runtime(image), img_obs, 3)
-        keypoints.denoiser = image.denoiser = None
+        out["ms_per_chunk_image"] = _ms_per_chunk(on_onnx_runtime(image), img_obs, 10)
+        out["ms_per_chunk_image_paper"] = _ms_per_chunk(on_onnx_runtime(paper), img_obs, 3)
+        keypoints.denoiser = image.denoiser = paper.denoiser = None
     finally:
         torch.set_num_threads(threads)
     if torch.cuda.is_available():
@@ -532,6 +538,7 @@ def bench_policy(rollouts: int = 4, workers: int = 2) -> dict:
         out["ms_per_chunk_keypoints_cuda"] = _ms_per_chunk(keypoints.cuda(), on_gpu, 20)
         on_gpu = {k: v.cuda() for k, v in img_obs.items()}
         out["ms_per_chunk_image_cuda"] = _ms_per_chunk(image.cuda(), on_gpu, 10)
+        out["ms_per_chunk_image_paper_cuda"] = _ms_per_chunk(paper.cuda(), on_gpu, 10)
     with tempfile.TemporaryDirectory() as tmp:
         policy_dir, garments = _untrained_vest_policy(Path(tmp), trained_on=False)
         request = EvaluationRequest(policy_dir, garments, rollouts, workers=workers)

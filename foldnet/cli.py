@@ -253,8 +253,9 @@ def cmd_train(args: argparse.Namespace) -> int:
     preset = PRESETS[args.preset]
     train = preset.train.model_copy(update={k: v for k, v in (("steps", args.steps), ("seed", args.seed),
                                                                ("device", args.device)) if v is not None})  # fmt: skip
+    policy = preset.policy.model_copy(update={"observation": args.observation}) if args.observation else preset.policy
     try:
-        result = train_policy([Path(d) for d in args.data], preset.policy, train, Path(args.out), resume=args.resume,
+        result = train_policy([Path(d) for d in args.data], policy, train, Path(args.out), resume=args.resume,
                               extra={"preset": args.preset})  # fmt: skip
     except (FileExistsError, FileNotFoundError, ValueError) as exc:
         raise SystemExit(f"foldnet train: {exc}") from None
@@ -378,7 +379,7 @@ def cmd_experiment(args: argparse.Namespace) -> int:
         print(f"{args.out}/results.json, results.md, success_rates.png")
         return 0
     result = policy_experiment(Path(resolve_data_root(args.data)), Path(args.out), args.template, args.demos,
-                               args.garments, args.preset, args.steps, args.rollouts, args.workers, args.videos,
+                               args.garments or 100, args.preset, args.steps, args.rollouts, args.workers, args.videos,
                                args.seed, args.eval_seed, args.max_steps, args.edge_length,
                                executor_of(args))  # fmt: skip
     e = result["evaluation"]
@@ -536,6 +537,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--steps", type=int, help="optimizer steps (default: the preset's)")
     p.add_argument("--seed", type=int)
     p.add_argument("--device", choices=["auto", "cpu", "cuda"])
+    p.add_argument("--observation", choices=["keypoints", "image"], help="the policy's observation (default: the "
+                   "preset's); e.g. --preset cpu --observation image: the cpu network on the head camera")  # fmt: skip
     p.set_defaults(func=cmd_train)
 
     p = sub.add_parser("evaluate", help="roll a policy out in the simulator on held-out garments, no Dagster")

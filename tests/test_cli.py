@@ -184,6 +184,9 @@ def test_train_then_evaluate_commands_check_what_the_policy_observes(tmp_path, c
     assert "3 steps on 2 episodes" in capsys.readouterr().out and (policy / "model.safetensors").is_file()
     with pytest.raises(SystemExit, match="--resume"):
         main(["train", "--data", str(dataset), "--preset", "tiny", "--out", str(policy)])
+    with pytest.raises(SystemExit, match="'observation.images.head' missing, needed by image mode"):
+        main(["train", "--data", str(dataset), "--preset", "tiny", "--out", str(tmp_path / "image"),
+              "--observation", "image"])  # fmt: skip
     with pytest.raises(SystemExit, match="observes 4 keypoints .* vests with other keypoints"):
         main(["evaluate", "--policy", str(policy), "--template", "vest", "--count", "1", "--data", str(tmp_path / "d"),
               "--out", str(tmp_path / "eval"), "--edge-length", "0.045"])

@@ -10,7 +10,7 @@ from stages.learning.checkpoint import load_policy, read_config, training_garmen
 from stages.learning.config import PRESETS, PolicyConfig
 from stages.learning.data import WindowSampler, load_demonstrations
 from stages.learning.normalize import Normalizer, RangeStats
-from stages.learning.policy import chunk_mask, masked_chunk_loss
+from stages.learning.policy import DiffusionPolicy, chunk_mask, masked_chunk_loss
 from stages.learning.synthetic import write_synthetic_dataset
 from stages.learning.train import train_policy
 from stages.simulation.action import ACTION_DIM, GRIP
@@ -147,6 +147,38 @@ def test_image_mode_trains_from_the_head_camera_video_through_a_frame_cache(tmp_
     batch = WindowSampler(data, policy.config).batch(np.array([0, 9]))
     assert batch["image"].shape == (2, 2, 3, 32, 32) and batch["image"].dtype == torch.uint8
     assert policy.sample_chunk(batch).shape == (2, tiny.policy.horizon, ACTION_DIM)
+
+
+def test_an_image_policy_rolls_out_closed_loop_on_rendered_head_camera_frames(tmp_path, monkeypatch):
+    """Evaluation renders the head camera for an image policy every step and feeds it, as the dataset recorded."""
+    from stages.folding.demos import garment_folders
+    from stages.garments import DEFAULT_TEMPLATES_DIR
+    from stages.garments.generate import MeshSetRequest
+    from stages.garments.mesh import MeshConfig
+    from stages.learning.evaluate import EvaluationRequest, RolloutConfig, evaluate_policy
+    from stages.texturing.generate import textured_garments
+    from storage import ArtifactStore
+
+    root = write_synthetic_dataset(tmp_path / "d", episodes=2, length=8, keypoints=0, image_size_px=(32, 48))
+    tiny = PRESETS["tiny"]
+    config = tiny.policy.model_copy(update={"observation": "image", "image_size_px": (32, 32)})
+    train_policy([root], config, tiny.train.model_copy(update={"steps": 1, "batch_size": 2}), tmp_path / "p",
+                 progress=False)  # fmt: skip
+    store = ArtifactStore(tmp_path / "store")
+    vests = MeshSetRequest(DEFAULT_TEMPLATES_DIR / "vest.yaml", count=1, seed=5, config=MeshConfig(edge_length_m=0.045))
+    garments = garment_folders(store, textured_garments(store, vests).garments.rows)
+    seen = []
+    real_condition = DiffusionPolicy.condition
+
+    def condition(self, obs):
+        seen.append(tuple(obs["image"].shape))
+        return real_condition(self, obs)
+
+    monkeypatch.setattr(DiffusionPolicy, "condition", condition)  # workers=1: the rollout runs in this process
+    rollout = RolloutConfig(max_steps=8, image_size_px=(48, 32))
+    summary = evaluate_policy(EvaluationRequest(tmp_path / "p", garments, 1, config=rollout), tmp_path / "eval")
+    assert summary.rollouts == 1 and summary.rows[0]["steps"] <= 8
+    assert seen and all(shape == (1, 2, 3, 32, 48) for shape in seen)  # rendered frames, resized inside the policy
 
 
 def test_the_onnx_runtime_denoiser_samples_the_same_chunks(tmp_path):
