@@ -366,10 +366,21 @@ def cmd_experiment(args: argparse.Namespace) -> int:
               f"{r['false_failure_rate']:.0%}")  # fmt: skip
         print(f"{args.out}/results.json, monitor_audit.png")
         return 0
+    if args.name == "keypoints":
+        from foldnet.keypoint_experiment import TEMPLATES, keypoint_experiment
+
+        result = keypoint_experiment(
+            Path(resolve_data_root(args.data)), Path(args.out), tuple(args.templates or TEMPLATES), args.train_images,
+            args.test_images, args.garments or 80, args.test_garments, args.seed, args.eval_seed, args.preset,
+            args.steps, args.workers, args.edge_length, executor_of(args),
+        )  # fmt: skip
+        print((Path(args.out) / "results.md").read_text(), end="")
+        print(f"{args.out}/results.json, results.md, comparison.png, overlays-*.jpg")
+        return 0
     if args.name == "demo-methods":
         result = demo_methods_experiment(
             Path(resolve_data_root(args.data)), Path(args.out), args.template, args.trajectories, args.eval_count,
-            args.seed, args.eval_seed, args.garments, args.rounds, args.preset, args.steps, args.workers,
+            args.seed, args.eval_seed, args.garments or 100, args.rounds, args.preset, args.steps, args.workers,
             args.videos, args.max_steps, args.edge_length, args.attempts_per_keep, executor_of(args),
         )  # fmt: skip
         for arm, r in result["arms"].items():
@@ -587,15 +598,16 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=cmd_dagger)
 
     p = sub.add_parser("experiment", help="reproducible experiments; results (JSON + PNG) in --out")
-    p.add_argument("name", choices=["policy", "demo-methods", "monitor-audit"], help="policy: demonstrations -> a "
-                   "policy -> held-out evaluation; demo-methods: Perfect vs Noised vs KG-DAgger at equal trajectories; "
-                   "monitor-audit: the keypoint monitor's verdicts on a policy's DAgger grasps against what the "
-                   "simulator held")  # fmt: skip
+    p.add_argument("name", choices=["policy", "demo-methods", "monitor-audit", "keypoints"], help="policy: "
+                   "demonstrations -> a policy -> held-out evaluation; demo-methods: Perfect vs Noised vs KG-DAgger at "
+                   "equal trajectories; monitor-audit: the keypoint monitor's verdicts on a policy's DAgger grasps "
+                   "against what the simulator held; keypoints: a detector per category, judged textures ('Ours') vs "
+                   "random ones ('w/o filter'), scored on held-out garments")  # fmt: skip
     _data_flag(p)
     p.add_argument("--out", required=True, help="results folder, e.g. docs/experiments/policy-vest-cpu")
     p.add_argument("--template", default="vest")
     p.add_argument("--demos", type=int, default=300, help="perfect-mode demonstrations to attempt")
-    p.add_argument("--garments", type=int, default=100, help="training garments")
+    p.add_argument("--garments", type=int, help="training garments (default 100; keypoints: 80 per category)")
     p.add_argument("--preset", choices=list(PRESETS), default="cpu")
     p.add_argument("--steps", type=int, help="optimizer steps (default: the preset's)")
     p.add_argument("--rollouts", type=int, default=50, help="held-out rollouts, one garment each")
@@ -611,6 +623,12 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--attempts-per-keep", type=int, default=20, help="demo-methods: a round's rollouts per kept one")
     p.add_argument("--policy", help="monitor-audit: the policy folder rolled out on its training garments")
     p.add_argument("--count", type=int, default=16, help="monitor-audit: DAgger episodes (starts episode_seed(--seed, i))")
+    p.add_argument("--templates", nargs="+", help="keypoints: templates, grouped into one detector per "
+                   "category (default: all five)")  # fmt: skip
+    p.add_argument("--train-images", type=int, default=1920, help="keypoints: training images per category and arm")
+    p.add_argument("--test-images", type=int, default=192, help="keypoints: held-out images per category and arm")
+    p.add_argument("--test-garments", type=int, default=8, help="keypoints: held-out garments per category "
+                   "(mesh seed --eval-seed)")  # fmt: skip
     p.set_defaults(func=cmd_experiment)
 
     p = sub.add_parser("sim", help="drop, drag or half-fold a garment in the cloth simulator; write the frames")

@@ -39,3 +39,26 @@ def test_dataset_train_evaluate(tmp_path, capsys):
     assert len(json.loads((out / "images.json").read_text())) == 10
     assert (out / "overlays.png").is_file() and "| vest | 10 |" in (out / "table.md").read_text()
     assert "mAP_4,8" in capsys.readouterr().out
+
+
+def test_the_keypoint_experiment_compares_both_arms_on_held_out_garments_and_resumes(tmp_path, capsys):
+    data, out = tmp_path / "data", tmp_path / "results"
+    command = ["experiment", "keypoints", "--data", str(data), "--out", str(out), "--templates", "vest",
+               "--train-images", "24", "--test-images", "24", "--garments", "2", "--test-garments", "1",
+               "--preset", "tiny", "--workers", "1", "--edge-length", "0.045"]  # fmt: skip
+    assert main(command) == 0
+    result = json.loads((out / "results.json").read_text())
+    cells = {(r["arm"], r["test_judge"]) for r in result["rows"]}
+    assert cells == {(arm, judge) for arm in ("Ours", "w/o filter") for judge in ("heuristic", "none")}
+    assert all(r["images"] == 24 and r["train_images"] == 24 and r["training"]["steps"] == 30 for r in result["rows"])
+    work = data / "experiments" / "keypoints" / "vest"
+    trained = set(json.loads((work / "train-heuristic" / "dataset.json").read_text())["garment_ids"])
+    held_out = set(json.loads((work / "test-heuristic" / "dataset.json").read_text())["garment_ids"])
+    assert len(trained) == 2 and len(held_out) == 1 and not trained & held_out
+    assert "| vest | Ours | 24 |" in (out / "results.md").read_text() and (out / "comparison.png").is_file()
+    assert (out / "overlays-vest-heuristic.jpg").is_file() and (out / "overlays-vest-none.jpg").is_file()
+    # a re-run finds every dataset, detector and evaluation made
+    stamps = {p: p.stat().st_mtime_ns for p in (data / "experiments").rglob("*.json")}
+    assert main(command) == 0
+    assert {p: p.stat().st_mtime_ns for p in stamps} == stamps
+    assert "mAP_4,8 Ours" in capsys.readouterr().out
