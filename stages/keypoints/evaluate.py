@@ -47,7 +47,8 @@ def predict(model, label, images_dir: Path, device: str = "cpu") -> tuple[np.nda
 def evaluate_detector(model_dir: Path, coco_file: Path, out: Path, images_dir: Path | None = None,
                       overlays: int = 16, device: str = "cpu") -> Evaluation:  # fmt: skip
     """Run the detector in ``model_dir`` on every labelled image of ``coco_file`` (images under ``images_dir``,
-    default the file's folder) and write the results into ``out``."""
+    default the file's folder) and write the results into ``out``; ``overlays`` images, spread over the file, are
+    drawn into ``overlays.png``."""
     import time
 
     model, record = load_detector(model_dir, device=device)
@@ -58,6 +59,8 @@ def evaluate_detector(model_dir: Path, coco_file: Path, out: Path, images_dir: P
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     predicted, scores, rows, tiles = [], [], [], []
+    # overlays spread evenly over the file: consecutive images are often one garment seen from several cameras
+    drawn = set(np.linspace(0, len(labels) - 1, min(overlays, len(labels))).round().astype(int)) if overlays else set()
     start = time.perf_counter()
     for i, label in enumerate(labels):
         points, score, _ = predict(model, label, images_dir, device)
@@ -69,7 +72,7 @@ def evaluate_detector(model_dir: Path, coco_file: Path, out: Path, images_dir: P
                      "predicted": np.where(np.isfinite(points), points, None).tolist(), "scores": score.tolist(),
                      "labels": label.points.tolist(), "flags": label.flags.tolist(),
                      "distance_px": [float(d) if v and np.isfinite(d) else None for d, v in zip(distance, visible)]})
-        if i < overlays:
+        if i in drawn:
             tiles.append(overlay(load_rgb(images_dir / label.file_name), label, points))
     ms = 1000 * (time.perf_counter() - start) / len(labels)
     names = labels[0].names
