@@ -372,7 +372,7 @@ def cmd_experiment(args: argparse.Namespace) -> int:
         result = keypoint_experiment(
             Path(resolve_data_root(args.data)), Path(args.out), tuple(args.templates or TEMPLATES), args.train_images,
             args.test_images, args.garments or 80, args.test_garments, args.seed, args.eval_seed, args.preset,
-            args.steps, args.workers, args.edge_length, executor_of(args),
+            args.steps, args.train_seeds, args.workers, args.edge_length, executor_of(args),
         )  # fmt: skip
         print((Path(args.out) / "results.md").read_text(), end="")
         print(f"{args.out}/results.json, results.md, comparison.png, overlays-*.jpg")
@@ -627,6 +627,8 @@ def build_parser() -> argparse.ArgumentParser:
                    "category (default: all five)")  # fmt: skip
     p.add_argument("--train-images", type=int, default=1920, help="keypoints: training images per category and arm")
     p.add_argument("--test-images", type=int, default=192, help="keypoints: held-out images per category and arm")
+    p.add_argument("--train-seeds", type=int, nargs="+", help="keypoints: a detector per arm and seed, on the same "
+                   "images (default: --seed)")  # fmt: skip
     p.add_argument("--test-garments", type=int, default=8, help="keypoints: held-out garments per category "
                    "(mesh seed --eval-seed)")  # fmt: skip
     p.set_defaults(func=cmd_experiment)

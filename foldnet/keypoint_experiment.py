@@ -68,15 +68,18 @@ def _dataset(store: ArtifactStore, template: str, out: Path, images: int, garmen
 
 def keypoint_experiment(data: Path, out: Path, templates: tuple[str, ...] = TEMPLATES, train_images: int = 1920,
                         test_images: int = 192, garments: int = 80, test_garments: int = 8, seed: int = 0,
-                        test_seed: int = 1_000_000, preset: str = "cpu", steps: int | None = None, workers: int = 2,
+                        test_seed: int = 1_000_000, preset: str = "cpu", steps: int | None = None,
+                        train_seeds: tuple[int, ...] | None = None, workers: int = 2,
                         edge_length_m: float | None = None, executor: Executor = POOL) -> dict:  # fmt: skip
     """Run the experiment into ``data``/experiments/keypoints (datasets, detectors, evaluations) and write
-    ``results.json``, ``results.md``, ``comparison.png`` and one overlay grid per category and arm into ``out``.
+    ``results.json``, ``results.md``, ``comparison.png`` and one overlay grid per template and arm into ``out``.
 
     ``train_images``, ``test_images``, ``garments`` and ``test_garments`` are per category, split evenly over
-    its templates (t-shirts: short and long sleeves)."""
+    its templates (t-shirts: short and long sleeves). ``train_seeds`` (default: ``seed``): one detector per arm and
+    training seed, on the same images, to show how much of a difference between the arms is training noise."""
     store = ArtifactStore(data)
     work = Path(data) / "experiments" / "keypoints"
+    train_seeds = tuple(train_seeds or (seed,))
     by_category: dict[str, list[str]] = defaultdict(list)
     for template in templates:
         by_category[load_template(DEFAULT_TEMPLATES_DIR / f"{template}.yaml").category.value].append(template)
@@ -100,23 +103,24 @@ def keypoint_experiment(data: Path, out: Path, templates: tuple[str, ...] = TEMP
             raise ValueError(f"{category}: held-out garments {sorted(trained & held_out)} are in the training sets")
         seconds[f"{category}_datasets_s"] = time.perf_counter() - t0
         t0 = time.perf_counter()
+        runs = [(judge, s) for judge in ARMS for s in train_seeds]
         tasks = [_TrainTask(tuple(str(work / t / f"train-{judge}") for t in members),
-                            str(work / "detectors" / f"{category}-{judge}"), preset, steps, seed) for judge in ARMS]
-        training = dict(zip(ARMS, fan_out(_train_worker, tasks, min(workers, len(tasks)), executor)))
+                            str(work / "detectors" / f"{category}-{judge}-seed{s}"), preset, steps, s)
+                 for judge, s in runs]  # fmt: skip
+        training = dict(zip(runs, fan_out(_train_worker, tasks, min(workers, len(tasks)), executor)))
         seconds[f"{category}_training_s"] = time.perf_counter() - t0
-        for judge, arm in ARMS.items():
+        for (judge, s), task in zip(runs, tasks):
             for test_judge in ARMS:
                 for template in members:
-                    folder = work / "evaluations" / f"{category}-{judge}" / f"on-{template}-{test_judge}"
+                    folder = work / "evaluations" / f"{category}-{judge}-seed{s}" / f"on-{template}-{test_judge}"
                     if not (folder / METRICS_JSON).exists():
-                        evaluate_detector(work / "detectors" / f"{category}-{judge}",
-                                          work / template / f"test-{test_judge}" / ANNOTATIONS, folder)  # fmt: skip
+                        evaluate_detector(Path(task.out), work / template / f"test-{test_judge}" / ANNOTATIONS, folder)
                     metrics = json.loads((folder / METRICS_JSON).read_text())
-                    rows.append({"category": category, "template": template, "arm": arm, "judge": judge,
-                                 "test_judge": test_judge, "folder": str(folder),
+                    rows.append({"category": category, "template": template, "arm": ARMS[judge], "judge": judge,
+                                 "train_seed": s, "test_judge": test_judge, "folder": str(folder),
                                  "train_images": sum(made[("train", judge, t)]["images"] for t in members),
                                  "train_garments": sum(len(made[("train", judge, t)]["garment_ids"]) for t in members),
-                                 "training": training[judge]} | {k: metrics[k] for k in (
+                                 "training": training[(judge, s)]} | {k: metrics[k] for k in (
                                      "images", "visible_keypoints", "map_4_8", "ap_px", "akd_px", "miss_rate",
                                      "pck_px", "ms_per_image", "per_channel")})  # fmt: skip
         _write(out, rows, seconds, preset, steps)
@@ -134,50 +138,75 @@ def _write(out: Path, rows: list[dict], seconds: dict, preset: str, steps: int |
     (out / "results.json").write_text(json.dumps(result, indent=1, default=lambda v: None))
     (out / "results.md").write_text(results_table(rows))
     plot_results(rows, out / "comparison.png")
+    first_seed = min(r["train_seed"] for r in rows)
     for r in rows:
-        if r["test_judge"] == "heuristic" and (Path(r["folder"]) / OVERLAYS_PNG).exists():
+        if r["test_judge"] == "heuristic" and r["train_seed"] == first_seed and (Path(r["folder"]) / OVERLAYS_PNG).exists():
             image = cv2.imread(str(Path(r["folder"]) / OVERLAYS_PNG))
             image = cv2.resize(image, (image.shape[1] * 2 // 3, image.shape[0] * 2 // 3), interpolation=cv2.INTER_AREA)
             cv2.imwrite(str(out / f"overlays-{r['template']}-{r['judge']}.jpg"), image, [cv2.IMWRITE_JPEG_QUALITY, 85])
 
 
+def _cells(rows: list[dict]) -> dict[tuple[str, str, str], list[dict]]:
+    """(held-out template, held-out textures, arm) -> that cell's rows, one per training seed."""
+    cells: dict[tuple[str, str, str], list[dict]] = defaultdict(list)
+    for r in rows:
+        cells[(r["template"], r["test_judge"], r["arm"])].append(r)
+    return cells
+
+
+def _mean(cell: list[dict], key) -> tuple[float, list[float]]:
+    values = [key(r) for r in cell]
+    return sum(values) / len(values), values
+
+
 def results_table(rows: list[dict]) -> str:
-    """One line per held-out template and test set: mAP_{4,8} and AKD of both arms side by side."""
+    """One line per held-out template and test set: mAP_{4,8}, AKD and PCK_8 of both arms side by side, the mean
+    over training seeds with each seed's figure in brackets when there are several."""
     lines = [("| held-out template | held-out textures | images | mAP_4,8 Ours (%) | mAP_4,8 w/o filter (%) | "
               "AKD Ours (px) | AKD w/o filter (px) | PCK_8 Ours (%) | PCK_8 w/o filter (%) |"),
              "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"]  # fmt: skip
-    cells = {(r["template"], r["test_judge"], r["arm"]): r for r in rows}
+    cells = _cells(rows)
+    metrics = (lambda r: 100 * r["map_4_8"], lambda r: r["akd_px"], lambda r: 100 * r["pck_px"]["8.0"])
+
+    def figure(cell, key) -> str:
+        mean, values = _mean(cell, key)
+        return f"{mean:.1f}" + (f" ({', '.join(f'{v:.1f}' for v in values)})" if len(values) > 1 else "")
+
     for template, test_judge in dict.fromkeys((r["template"], r["test_judge"]) for r in rows):
         ours, plain = cells.get((template, test_judge, "Ours")), cells.get((template, test_judge, "w/o filter"))
-        if ours is None or plain is None:
+        if not ours or not plain:
             continue
-        lines.append(f"| {template} | {ARMS[test_judge]} | {ours['images']} | {100 * ours['map_4_8']:.1f} | "
-                     f"{100 * plain['map_4_8']:.1f} | {ours['akd_px']:.1f} | {plain['akd_px']:.1f} | "
-                     f"{100 * ours['pck_px']['8.0']:.1f} | {100 * plain['pck_px']['8.0']:.1f} |")  # fmt: skip
+        figures = " | ".join(f"{figure(ours, key)} | {figure(plain, key)}" for key in metrics)
+        lines.append(f"| {template} | {ARMS[test_judge]} | {ours[0]['images']} | {figures} |")
     return "\n".join(lines) + "\n"
 
 
 def plot_results(rows: list[dict], path: Path) -> None:
-    """mAP_{4,8} and AKD per held-out template, both arms, on the judged held-out textures."""
+    """mAP_{4,8} and AKD per held-out template, both arms, on the judged held-out textures: the mean over
+    training seeds, each seed a dot."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     import numpy as np
 
-    shown = [r for r in rows if r["test_judge"] == "heuristic"]
-    templates = list(dict.fromkeys(r["template"] for r in shown))
+    cells = _cells([r for r in rows if r["test_judge"] == "heuristic"])
+    templates = list(dict.fromkeys(t for t, _, _ in cells))
     x = np.arange(len(templates))
     fig, axes = plt.subplots(1, 2, figsize=(11, 3.8), dpi=100)
-    for i, arm in enumerate(ARMS.values()):
-        by = {r["template"]: r for r in shown if r["arm"] == arm}
-        axes[0].bar(x + 0.4 * i - 0.2, [100 * by[t]["map_4_8"] if t in by else 0 for t in templates], 0.4, label=arm)
-        axes[1].bar(x + 0.4 * i - 0.2, [by[t]["akd_px"] if t in by else 0 for t in templates], 0.4, label=arm)
+    for ax, key in zip(axes, (lambda r: 100 * r["map_4_8"], lambda r: r["akd_px"])):
+        for i, arm in enumerate(ARMS.values()):
+            offset = 0.4 * i - 0.2
+            stats = [_mean(cells[(t, "heuristic", arm)], key) if cells.get((t, "heuristic", arm)) else (0.0, [])
+                     for t in templates]  # fmt: skip
+            ax.bar(x + offset, [m for m, _ in stats], 0.4, label=arm, alpha=0.85)
+            for j, (_, values) in enumerate(stats):
+                ax.scatter([x[j] + offset] * len(values), values, color="black", s=8, zorder=3)
     for ax, label in zip(axes, ("mAP_4,8 (%)", "AKD (px, lower is better)")):
         ax.set_xticks(x, templates)
         ax.set_ylabel(label)
         ax.legend()
-    fig.suptitle("cpu-preset detectors on held-out synthetic garments (judged textures, 720x480)")
+    fig.suptitle("cpu-preset detectors on held-out synthetic garments (judged textures, 720x480); dots: training seeds")
     fig.tight_layout()
     fig.savefig(path)
     plt.close(fig)

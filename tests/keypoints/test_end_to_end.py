@@ -45,17 +45,21 @@ def test_the_keypoint_experiment_compares_both_arms_on_held_out_garments_and_res
     data, out = tmp_path / "data", tmp_path / "results"
     command = ["experiment", "keypoints", "--data", str(data), "--out", str(out), "--templates", "vest",
                "--train-images", "24", "--test-images", "24", "--garments", "2", "--test-garments", "1",
-               "--preset", "tiny", "--workers", "1", "--edge-length", "0.045"]  # fmt: skip
+               "--preset", "tiny", "--train-seeds", "0", "1", "--workers", "1", "--edge-length", "0.045"]  # fmt: skip
     assert main(command) == 0
     result = json.loads((out / "results.json").read_text())
-    cells = {(r["arm"], r["test_judge"]) for r in result["rows"]}
-    assert cells == {(arm, judge) for arm in ("Ours", "w/o filter") for judge in ("heuristic", "none")}
+    cells = [(r["arm"], r["test_judge"], r["train_seed"]) for r in result["rows"]]
+    assert sorted(cells) == [(arm, judge, seed) for arm in ("Ours", "w/o filter") for judge in ("heuristic", "none")
+                             for seed in (0, 1)]  # fmt: skip
+    by_seed = {r["train_seed"]: r["map_4_8"] for r in result["rows"] if r["arm"] == "Ours" and r["test_judge"] == "none"}
+    ours = f"{100 * (by_seed[0] + by_seed[1]) / 2:.1f} ({100 * by_seed[0]:.1f}, {100 * by_seed[1]:.1f})"
     assert all(r["images"] == 24 and r["train_images"] == 24 and r["training"]["steps"] == 30 for r in result["rows"])
     work = data / "experiments" / "keypoints" / "vest"
     trained = set(json.loads((work / "train-heuristic" / "dataset.json").read_text())["garment_ids"])
     held_out = set(json.loads((work / "test-heuristic" / "dataset.json").read_text())["garment_ids"])
     assert len(trained) == 2 and len(held_out) == 1 and not trained & held_out
-    assert "| vest | Ours | 24 |" in (out / "results.md").read_text() and (out / "comparison.png").is_file()
+    assert f"| vest | w/o filter | 24 | {ours} |" in (out / "results.md").read_text()  # the seeds' mean, then each
+    assert (out / "comparison.png").is_file()
     assert (out / "overlays-vest-heuristic.jpg").is_file() and (out / "overlays-vest-none.jpg").is_file()
     # a re-run finds every dataset, detector and evaluation made
     stamps = {p: p.stat().st_mtime_ns for p in (data / "experiments").rglob("*.json")}
