@@ -66,6 +66,23 @@ def _dataset(store: ArtifactStore, template: str, out: Path, images: int, garmen
     return json.loads((out / DATASET_JSON).read_text())
 
 
+def texture_spread(folder: Path, every: int = 24) -> float:
+    """Mean over every ``every``-th image (one view per capture episode by default) of the lightness spread (std
+    of CIE L*, 0-100) inside the garment's mask: how patterned a dataset's garments look, shading included."""
+    import cv2
+    import numpy as np
+
+    from stages.keypoints.coco import decode_mask, read_coco
+    from stages.keypoints.data import load_rgb
+
+    spreads = []
+    for label in read_coco(folder / ANNOTATIONS)[::every]:
+        mask = decode_mask(label, folder)
+        lab = cv2.cvtColor(load_rgb(folder / label.file_name), cv2.COLOR_RGB2LAB)
+        spreads.append(float(lab[..., 0][mask > 0].std()) * 100 / 255)
+    return float(np.mean(spreads))
+
+
 def keypoint_experiment(data: Path, out: Path, templates: tuple[str, ...] = TEMPLATES, train_images: int = 1920,
                         test_images: int = 192, garments: int = 80, test_garments: int = 8, seed: int = 0,
                         test_seed: int = 1_000_000, preset: str = "cpu", steps: int | None = None,
@@ -102,6 +119,7 @@ def keypoint_experiment(data: Path, out: Path, templates: tuple[str, ...] = TEMP
         if trained & held_out:
             raise ValueError(f"{category}: held-out garments {sorted(trained & held_out)} are in the training sets")
         seconds[f"{category}_datasets_s"] = time.perf_counter() - t0
+        spreads = {j: float(sum(texture_spread(work / t / f"train-{j}") for t in members) / n) for j in ARMS}
         t0 = time.perf_counter()
         runs = [(judge, s) for judge in ARMS for s in train_seeds]
         tasks = [_TrainTask(tuple(str(work / t / f"train-{judge}") for t in members),
@@ -120,6 +138,7 @@ def keypoint_experiment(data: Path, out: Path, templates: tuple[str, ...] = TEMP
                                  "train_seed": s, "test_judge": test_judge, "folder": str(folder),
                                  "train_images": sum(made[("train", judge, t)]["images"] for t in members),
                                  "train_garments": sum(len(made[("train", judge, t)]["garment_ids"]) for t in members),
+                                 "train_texture_spread": spreads[judge],
                                  "training": training[(judge, s)]} | {k: metrics[k] for k in (
                                      "images", "visible_keypoints", "map_4_8", "ap_px", "akd_px", "miss_rate",
                                      "pck_px", "ms_per_image", "per_channel")})  # fmt: skip

@@ -60,6 +60,7 @@ def test_the_keypoint_experiment_compares_both_arms_on_held_out_garments_and_res
     assert len(trained) == 2 and len(held_out) == 1 and not trained & held_out
     assert f"| vest | w/o filter | 24 | {ours} |" in (out / "results.md").read_text()  # the seeds' mean, then each
     assert (out / "comparison.png").is_file()
+    assert all(0 < r["train_texture_spread"] < 100 for r in result["rows"])
     assert (out / "overlays-vest-heuristic.jpg").is_file() and (out / "overlays-vest-none.jpg").is_file()
     # a re-run finds every dataset, detector and evaluation made
     stamps = {p: p.stat().st_mtime_ns for p in (data / "experiments").rglob("*.json")}
