@@ -39,7 +39,8 @@ class _TrainTask:
 
 
 def _train_worker(task: _TrainTask) -> dict:
-    """One detector on one core (two train side by side)."""
+    """One detector on one core (two train side by side); ``seconds``: the whole run's, resumed ones included."""
+    from stages.keypoints.checkpoint import read_config
     from stages.keypoints.train import train_detector
 
     preset = PRESETS[task.preset]
@@ -48,7 +49,7 @@ def _train_worker(task: _TrainTask) -> dict:
     result = train_detector([Path(f) for f in task.folders], preset.detector, preset.train.model_copy(update=updates),
                             out, resume=out.exists(), progress=False, extra={"preset": task.preset})  # fmt: skip
     return {"steps": result.steps, "images": result.images, "first_loss": result.first_loss,
-            "final_loss": result.final_loss, "seconds": result.seconds}  # fmt: skip
+            "final_loss": result.final_loss, "seconds": read_config(out)["train_seconds"]}  # fmt: skip
 
 
 def _dataset(store: ArtifactStore, template: str, out: Path, images: int, garments: int, seed: int, judge: str,
