@@ -19,10 +19,10 @@ from pathlib import Path
 from stages.executor import POOL, Executor, fan_out
 from stages.garments import DEFAULT_TEMPLATES_DIR
 from stages.garments.template import load_template
-from stages.keypoints.coco import ANNOTATIONS, template_skeleton
+from stages.keypoints.coco import ANNOTATIONS, VISIBLE, template_skeleton
 from stages.keypoints.config import PRESETS, CaptureConfig
 from stages.keypoints.dataset import DATASET_JSON, DatasetRequest, make_keypoint_dataset
-from stages.keypoints.evaluate import METRICS_JSON, OVERLAYS_PNG, evaluate_detector
+from stages.keypoints.evaluate import IMAGES_JSON, METRICS_JSON, OVERLAYS_PNG, evaluate_detector
 from storage import ArtifactStore
 
 ARMS = {"heuristic": "Ours", "none": "w/o filter"}  # judge -> the paper's column name
@@ -84,6 +84,29 @@ def texture_spread(folder: Path, every: int = 24) -> float:
     return float(np.mean(spreads))
 
 
+def mirror_swaps(images_json: Path, names: list[str], radius_px: float = 8.0) -> float:
+    """Of the visible keypoints of a left/right pair detected more than ``radius_px`` from their label, the share
+    whose detection lies within ``radius_px`` of the other side's label (labelled, visible or not): the detector
+    found the point but took one side for the other."""
+    import numpy as np
+
+    from stages.garments.keypoints import mirror_name
+
+    pairs = [(i, names.index(mirror_name(n))) for i, n in enumerate(names) if mirror_name(n) != n]
+    wrong = swapped = 0
+    for row in json.loads(Path(images_json).read_text()):
+        labels, flags = np.array(row["labels"], float), row["flags"]
+        for i, j in pairs:
+            if flags[i] != VISIBLE or row["predicted"][i] is None:
+                continue
+            guess = np.array(row["predicted"][i], float)
+            if np.linalg.norm(guess - labels[i]) <= radius_px:
+                continue
+            wrong += 1
+            swapped += bool(flags[j]) and np.linalg.norm(guess - labels[j]) <= radius_px
+    return swapped / wrong if wrong else 0.0
+
+
 def keypoint_experiment(data: Path, out: Path, templates: tuple[str, ...] = TEMPLATES, train_images: int = 1920,
                         test_images: int = 192, garments: int = 80, test_garments: int = 8, seed: int = 0,
                         test_seed: int = 1_000_000, preset: str = "cpu", steps: int | None = None,
@@ -135,11 +158,13 @@ def keypoint_experiment(data: Path, out: Path, templates: tuple[str, ...] = TEMP
                     if not (folder / METRICS_JSON).exists():
                         evaluate_detector(Path(task.out), work / template / f"test-{test_judge}" / ANNOTATIONS, folder)
                     metrics = json.loads((folder / METRICS_JSON).read_text())
+                    names = [c["channel"] for c in metrics["per_channel"]]
                     rows.append({"category": category, "template": template, "arm": ARMS[judge], "judge": judge,
                                  "train_seed": s, "test_judge": test_judge, "folder": str(folder),
                                  "train_images": sum(made[("train", judge, t)]["images"] for t in members),
                                  "train_garments": sum(len(made[("train", judge, t)]["garment_ids"]) for t in members),
                                  "train_texture_spread": spreads[judge],
+                                 "mirror_swaps_8px": mirror_swaps(folder / IMAGES_JSON, names),
                                  "training": training[(judge, s)]} | {k: metrics[k] for k in (
                                      "images", "visible_keypoints", "map_4_8", "ap_px", "akd_px", "miss_rate",
                                      "pck_px", "ms_per_image", "per_channel")})  # fmt: skip

@@ -67,3 +67,19 @@ def test_the_keypoint_experiment_compares_both_arms_on_held_out_garments_and_res
     assert main(command) == 0
     assert {p: p.stat().st_mtime_ns for p in stamps} == stamps
     assert "mAP_4,8 Ours" in capsys.readouterr().out
+
+
+def test_mirror_swaps_counts_detections_that_took_one_side_for_the_other(tmp_path):
+    from foldnet.keypoint_experiment import mirror_swaps
+
+    names = ["waist_left", "waist_right", "crotch"]
+    rows = [  # waist_left found at waist_right's label: a swap; crotch has no other side
+        {"labels": [[10, 10], [100, 10], [50, 50]], "flags": [2, 2, 2], "predicted": [[101, 11], [100, 10], [0, 0]]},
+        # waist_left far from both labels: wrong, not a swap; waist_right missed: not counted
+        {"labels": [[10, 10], [100, 10], [50, 50]], "flags": [2, 2, 2], "predicted": [[60, 90], None, [50, 50]]},
+        # waist_right found where the hidden waist_left lies: a swap too (the label's flag 1 is a position)
+        {"labels": [[10, 10], [100, 10], [50, 50]], "flags": [1, 2, 0], "predicted": [[10, 10], [12, 9], None]},
+    ]  # fmt: skip
+    (tmp_path / "images.json").write_text(json.dumps(rows))
+    assert mirror_swaps(tmp_path / "images.json", names) == 2 / 3
+    assert mirror_swaps(tmp_path / "images.json", names, radius_px=1.0) == 0.0  # (101, 11) is 1.4 px off
