@@ -638,6 +638,7 @@ def bench_keypoints(images: int = 96, workers: int = 2, steps: int = 3, repeats:
     import torch
 
     before = host_probe_ns()
+    from stages.folding.demos import garment_folders
     from stages.garments.generate import MeshSetRequest
     from stages.keypoints.coco import ANNOTATIONS, read_coco
     from stages.keypoints.config import PRESETS
@@ -654,7 +655,7 @@ def bench_keypoints(images: int = 96, workers: int = 2, steps: int = 3, repeats:
     with tempfile.TemporaryDirectory() as tmp:
         store = ArtifactStore(Path(tmp) / "store")
         made = textured_garments(store, MeshSetRequest(DEFAULT_TEMPLATES_DIR / "tshirt_short.yaml", count=2))
-        folders = [(r["id"], str(store.local_path(r["path"]))) for r in made.garments.rows]
+        folders = garment_folders(store, made.garments.rows)
         data = Path(tmp) / "data"
         summary = make_keypoint_dataset(data, DatasetRequest(folders, images, workers=workers))
         out |= {"images_per_second": summary.images_per_second, "images": summary.images, "workers": workers,

@@ -10,6 +10,7 @@ from foldnet.flags import add_fan_out_flags, executor_of
 
 
 def cmd_dataset(args: argparse.Namespace) -> int:
+    from stages.folding.demos import garment_folders
     from stages.garments.template import load_template
     from stages.keypoints.artifacts import judged_garments
     from stages.keypoints.coco import template_skeleton
@@ -23,9 +24,8 @@ def cmd_dataset(args: argparse.Namespace) -> int:
     rows = judged_garments(store, path, args.garments, args.seed, args.judge, args.edge_length)
     width, height = args.image_size(args.size)
     capture = CaptureConfig(width_px=width, height_px=height)
-    request = DatasetRequest([(r["id"], str(store.local_path(r["path"]))) for r in rows], args.count, capture,
-                             args.seed, args.workers, template_skeleton(load_template(path)),
-                             executor_of(args))  # fmt: skip
+    request = DatasetRequest(garment_folders(store, rows), args.count, capture, args.seed, args.workers,
+                             template_skeleton(load_template(path)), executor_of(args))  # fmt: skip
     summary = make_keypoint_dataset(Path(args.out), request, progress=True,
                                     info={"template": load_template(path).name, "judge": args.judge})  # fmt: skip
     grid = label_grid(Path(args.out), Path(args.out) / "labels.png")

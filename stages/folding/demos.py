@@ -223,14 +223,15 @@ def template_version_of(store: ArtifactStore, garment_rows: list[dict]) -> str:
 
 
 def garment_folders(store: ArtifactStore, rows: list[dict]) -> list[tuple[str, str]]:
-    """(garment id, folder) of ``garments`` manifest rows, for :class:`DemoRequest`.
+    """(garment id, folder) of ``garments`` manifest rows, for the requests whose workers open garments:
+    demonstrations, evaluation and DAgger rollouts, keypoint captures.
 
-    Workers read the garments and write the LeRobot dataset as local files, so the store must be local (or a
-    mounted shared filesystem, as on a cluster).
+    Workers read the garments and write their outputs (datasets, videos, images) as local files, so the store must
+    be local (or a mounted shared filesystem, as on a cluster).
     """
     if not store.is_local:
         raise ValueError(
-            f"demonstrations need a local data root (garments are read and datasets written as local files); "
+            f"garment workers need a local data root (garments are read and their outputs written as local files); "
             f"{store.root} is remote: use a local path or a mounted shared filesystem"
         )
     return [(row["id"], str(store.local_path(row["path"]))) for row in rows]

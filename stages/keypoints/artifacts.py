@@ -11,6 +11,7 @@ from pathlib import Path
 from pydantic_core import to_jsonable_python
 
 from stages.executor import POOL, Executor
+from stages.folding.demos import garment_folders
 from stages.garments.generate import MeshSetRequest
 from stages.garments.template import load_template
 from stages.texturing.combine import Providers
@@ -91,7 +92,7 @@ def dataset_artifact(store: ArtifactStore, request: DatasetArtifactRequest, part
     manifest = store.manifest("keypoint_images")
     if aid in manifest.ids():
         return manifest.rows([aid])[0]
-    folders = [(g["id"], str(store.local_path(g["path"]))) for g in request.garments]
+    folders = garment_folders(store, request.garments)
     with store.write_artifact("keypoint_dataset", aid) as tmp:
         summary = make_keypoint_dataset(tmp, DatasetRequest(folders, request.images, request.capture, request.seed,
                                                             request.workers, template_skeleton(template),
