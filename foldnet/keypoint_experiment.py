@@ -3,20 +3,20 @@
 
 Per category: training images from ``garments`` garments of each of its templates (mesh seed ``seed``), held-out
 images from other garments (seed ``test_seed``, never trained on), both made twice, once per judge, from the same
-meshes and texture candidates, so the arms differ only in the pick. One detector per category and arm (the two
-arms train side by side, a core each), each scored on both arms' held-out images of every template. Every finished
+meshes and texture candidates, so the arms differ only in the pick. One detector per category, arm and training
+seed (two train side by side, a core each), each scored on both arms' held-out images of every template. Every finished
 piece (dataset, detector, evaluation) is found again on a re-run, so an interrupted run resumes.
 """
 
 from __future__ import annotations
 
 import json
-import time
 from collections import defaultdict
 from dataclasses import dataclass
 from pathlib import Path
 
 from stages.executor import POOL, Executor, fan_out
+from stages.folding.demos import garment_folders
 from stages.garments import DEFAULT_TEMPLATES_DIR
 from stages.garments.template import load_template
 from stages.keypoints.coco import ANNOTATIONS, VISIBLE, template_skeleton
@@ -61,8 +61,8 @@ def _dataset(store: ArtifactStore, template: str, out: Path, images: int, garmen
         return json.loads((out / DATASET_JSON).read_text())
     path = DEFAULT_TEMPLATES_DIR / f"{template}.yaml"
     rows = judged_garments(store, path, garments, seed, judge, edge_length_m)
-    request = DatasetRequest([(r["id"], str(store.local_path(r["path"]))) for r in rows], images, CaptureConfig(),
-                             seed, workers, template_skeleton(load_template(path)), executor)  # fmt: skip
+    request = DatasetRequest(garment_folders(store, rows), images, CaptureConfig(), seed, workers,
+                             template_skeleton(load_template(path)), executor)  # fmt: skip
     make_keypoint_dataset(out, request, progress=True, info={"template": template, "judge": judge})
     return json.loads((out / DATASET_JSON).read_text())
 
@@ -128,7 +128,6 @@ def keypoint_experiment(data: Path, out: Path, templates: tuple[str, ...] = TEMP
     rows: list[dict] = []
     for category, members in by_category.items():
         n = len(members)
-        t0 = time.perf_counter()
         made = {}
         for judge in ARMS:
             for template in members:
@@ -142,15 +141,15 @@ def keypoint_experiment(data: Path, out: Path, templates: tuple[str, ...] = TEMP
         held_out = set().union(*(set(made[("test", j, t)]["garment_ids"]) for j in ARMS for t in members))
         if trained & held_out:
             raise ValueError(f"{category}: held-out garments {sorted(trained & held_out)} are in the training sets")
-        seconds[f"{category}_datasets_s"] = time.perf_counter() - t0
         spreads = {j: float(sum(texture_spread(work / t / f"train-{j}") for t in members) / n) for j in ARMS}
-        t0 = time.perf_counter()
         runs = [(judge, s) for judge in ARMS for s in train_seeds]
         tasks = [_TrainTask(tuple(str(work / t / f"train-{judge}") for t in members),
                             str(work / "detectors" / f"{category}-{judge}-seed{s}"), preset, steps, s)
                  for judge, s in runs]  # fmt: skip
         training = dict(zip(runs, fan_out(_train_worker, tasks, min(workers, len(tasks)), executor)))
-        seconds[f"{category}_training_s"] = time.perf_counter() - t0
+        # from the artifacts, so a resumed run reports what the pieces cost, not how fast they were found again
+        seconds[f"{category}_images_s"] = sum(d["seconds"] for d in made.values())
+        seconds[f"{category}_training_core_s"] = sum(t["seconds"] for t in training.values())
         for (judge, s), task in zip(runs, tasks):
             for test_judge in ARMS:
                 for template in members:
