@@ -6,6 +6,7 @@ import json
 import shutil
 import time
 from dataclasses import asdict
+from functools import partial
 from pathlib import Path
 
 import numpy as np
@@ -22,7 +23,7 @@ from stages.learning.dagger import DaggerConfig
 from stages.learning.data import load_demonstrations
 from stages.learning.diagnose import open_loop_error
 from stages.learning.evaluate import EvaluationRequest, RolloutConfig, evaluate_policy
-from stages.learning.loop import DaggerLoopRequest, dagger_loop, train_once
+from stages.learning.loop import DaggerLoopRequest, TrainJob, dagger_loop, train_side_by_side
 from stages.learning.monitor_audit import (
     REST_RADIUS_M,
     TRUTHS,
@@ -144,6 +145,27 @@ def demo_methods_datasets(store: ArtifactStore, work: Path, train_folders: list[
     return made
 
 
+class _SecondsLedger:
+    """Wall seconds spent on each piece of a resumable experiment, summed over its invocations in ``path``: a
+    re-run that finds a piece made adds almost nothing to it, so the totals say what making it took."""
+
+    def __init__(self, path: Path):
+        self.path = Path(path)
+
+    def spent(self) -> dict[str, float]:
+        return json.loads(self.path.read_text()) if self.path.is_file() else {}
+
+    def __call__(self, name: str, make):
+        start = time.perf_counter()
+        try:
+            return make()
+        finally:  # an interrupted piece's time counts too: the next invocation resumes its work
+            spent = self.spent()
+            spent[name] = spent.get(name, 0.0) + time.perf_counter() - start
+            self.path.parent.mkdir(parents=True, exist_ok=True)
+            self.path.write_text(json.dumps(spent, indent=1))
+
+
 def _evaluate_arm(policy_dir: Path, held_out: list[tuple[str, str]], count: int, seed: int, workers: int,
                   videos: int, config: RolloutConfig, executor: Executor = POOL) -> dict:  # fmt: skip
     """The arm's held-out evaluation (the same garments and initial-state seeds for every arm), made once."""
@@ -172,7 +194,7 @@ def demo_methods_experiment(data: Path, out: Path, template: str = "tshirt_short
     store = ArtifactStore(data)
     template_path = DEFAULT_TEMPLATES_DIR / f"{template}.yaml"
     work = _demo_methods_layout(data, template, seed)
-    started, seconds = time.perf_counter(), {}
+    timed = _SecondsLedger(work / "seconds.json")
 
     def rows(count: int, garment_seed: int) -> list[tuple[str, str]]:
         meshes = MeshSetRequest(template_path, count=count, seed=garment_seed, config=MeshConfig(edge_length_m=edge_length_m))
@@ -180,39 +202,35 @@ def demo_methods_experiment(data: Path, out: Path, template: str = "tshirt_short
         return garment_folders(store, made.garments.rows)
 
     base = trajectories // 2
-    datasets = demo_methods_datasets(store, work, rows(garments, seed), trajectories, base, seed, workers, executor)
-    seconds["scripted_datasets_s"] = time.perf_counter() - started
-    arms = {"perfect": [datasets["perfect-base"], datasets["perfect-rest"]], "noised": [datasets["noised"]]}
+    train_rows = timed("garments_s", lambda: rows(garments, seed))
+    datasets = timed("scripted_datasets_s", lambda: demo_methods_datasets(
+        store, work, train_rows, trajectories, base, seed, workers, executor))  # fmt: skip
     chosen = PRESETS[preset].with_train(seed=seed, steps=steps)
-    policies = {}
-    for arm in ("perfect", "noised"):
-        t0 = time.perf_counter()
-        policies[arm] = train_once(arms[arm], chosen, work / "policies" / arm, {"preset": preset, "arm": arm})
-        seconds[f"{arm}_train_s"] = time.perf_counter() - t0
-    t0 = time.perf_counter()
-    keep = (trajectories - base) // rounds
     rollout = RolloutConfig(max_steps=max_steps)
-    loop = DaggerLoopRequest([datasets["perfect-base"]], dict(rows(garments, seed)), rounds, keep, chosen,
-                             attempts_per_keep, seed=seed, workers=workers, config=DaggerConfig(rollout=rollout),
-                             executor=executor)  # fmt: skip
-    records = dagger_loop(work, loop, store)
+    loop = DaggerLoopRequest([datasets["perfect-base"]], dict(train_rows), rounds, (trajectories - base) // rounds,
+                             chosen, attempts_per_keep, seed=seed, workers=workers,
+                             config=DaggerConfig(rollout=rollout), executor=executor)  # fmt: skip
+    # Perfect, Noised and KG-DAgger's M_0 do not depend on each other: they train at once, a core each
+    arm_data = {"perfect": [datasets["perfect-base"], datasets["perfect-rest"]], "noised": [datasets["noised"]]}
+    jobs = [TrainJob(arm_data[arm], chosen, work / "policies" / arm, {"preset": preset, "arm": arm})
+            for arm in arm_data] + [loop.m0_training(work)]  # fmt: skip
+    trained = timed("perfect_noised_m0_train_s", lambda: train_side_by_side(jobs, workers, executor))
+    policies = dict(zip(arm_data, trained))
+    records = timed("kg_dagger_rounds_s", lambda: dagger_loop(work, loop, store))  # finds M_0 trained
     policies["kg_dagger"] = Path(records[-1]["policy"])
-    seconds["kg_dagger_loop_s"] = time.perf_counter() - t0
-    held_out = rows(eval_count, eval_seed)
+    held_out = timed("garments_s", lambda: rows(eval_count, eval_seed))
     results = {}
     for arm in ARMS:
-        t0 = time.perf_counter()
-        results[arm] = _evaluate_arm(policies[arm], held_out, eval_count, eval_seed, workers, videos, rollout,
-                                     executor)  # fmt: skip
+        results[arm] = timed(f"{arm}_evaluate_s", partial(_evaluate_arm, policies[arm], held_out, eval_count,
+                                                           eval_seed, workers, videos, rollout, executor))  # fmt: skip
         results[arm]["policy"] = str(policies[arm])
         results[arm]["episodes"] = sum(d["episodes"] for d in read_config(policies[arm])["datasets"])
         results[arm]["train_seconds"] = read_config(policies[arm]).get("train_seconds")
-        seconds[f"{arm}_evaluate_s"] = time.perf_counter() - t0
     out.mkdir(parents=True, exist_ok=True)
     result = {"experiment": "demo-methods", "template": template, "trajectories": trajectories, "base": base,
               "rounds": rounds, "dagger_rounds": records, "preset": preset, "steps": steps or PRESETS[preset].train.steps,
               "eval_count": eval_count, "seed": seed, "eval_seed": eval_seed, "arms": results,
-              "seconds": seconds}  # fmt: skip
+              "seconds": timed.spent()}  # fmt: skip
     (out / "results.json").write_text(json.dumps(result, indent=1))
     (out / "results.md").write_text(_arms_table(result))
     plot_arms(result, out / "success_rates.png")

@@ -219,6 +219,16 @@ def test_the_demo_methods_experiment_and_the_dagger_commands(tmp_path, capsys):
     assert all(a["rollouts"] == 2 and a["seed"] == 1 for a in arms.values())  # the same held-out starts
     assert (out / "success_rates.png").is_file() and "| kg_dagger |" in (out / "results.md").read_text()
     assert "perfect: 4 trajectories" in capsys.readouterr().out
+    spent = result["seconds"]
+    assert {"scripted_datasets_s", "perfect_noised_m0_train_s", "kg_dagger_rounds_s", "kg_dagger_evaluate_s"} <= set(spent)
+    # a re-run finds every piece: the same results, and the ledger's seconds still say what making them took
+    assert main(["experiment", "demo-methods", "--data", str(data), "--out", str(out), "--template", "vest",
+                 "--trajectories", "4", "--eval-count", "2", "--garments", "2", "--rounds", "1",
+                 "--attempts-per-keep", "1", "--videos", "1", "--edge-length", "0.045", *tiny]) == 0  # fmt: skip
+    again = json.loads((out / "results.json").read_text())
+    assert again["arms"] == arms and again["dagger_rounds"][0]["policy"] == result["dagger_rounds"][0]["policy"]
+    assert again["dagger_rounds"][0]["attempted_now"] == 0  # nothing rolled out again
+    assert all(spent[k] <= again["seconds"][k] < 1.5 * spent[k] for k in spent if spent[k] > 5)
     work = data / "experiments" / "demo-methods" / "vest-seed0"
     m0 = work / "policies" / "kg_dagger-m0"
     assert result["dagger_rounds"][0]["rolled_out"] == str(m0)

@@ -11,7 +11,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from stages.executor import POOL, Executor
+from stages.executor import POOL, Executor, fan_out
 from storage import ArtifactStore
 
 from .checkpoint import CONFIG, read_config, training_garments
@@ -26,6 +26,33 @@ def train_once(datasets: list[Path], preset: Preset, out: Path, extra: dict | No
     if not (out / CONFIG).is_file() or read_config(out)["step"] < preset.train.steps:
         train_policy(datasets, preset.policy, preset.train, out, resume=True, progress=progress, extra=extra)
     return out
+
+
+@dataclass(frozen=True)
+class TrainJob:
+    """One :func:`train_once` call, to be run beside others (:func:`train_side_by_side`)."""
+
+    datasets: list[Path]
+    preset: Preset
+    out: Path
+    extra: dict | None = None
+    threads: int | None = None  # torch CPU threads of the process that trains it (None: leave torch's)
+
+
+def _train_job(job: TrainJob) -> Path:
+    if job.threads:
+        import torch
+
+        torch.set_num_threads(job.threads)  # not in the saved config: a run may resume with another count
+    return train_once(job.datasets, job.preset, job.out, job.extra)
+
+
+def train_side_by_side(jobs: list[TrainJob], workers: int, executor: Executor = POOL) -> list[Path]:
+    """Independent trainings at once, one process and one torch thread each when ``workers`` > 1: a small
+    policy's optimizer step does not scale past a core or two, so separate runs fill the cores better."""
+    if workers > 1:
+        jobs = [TrainJob(j.datasets, j.preset, j.out, j.extra, threads=j.threads or 1) for j in jobs]
+    return list(fan_out(_train_job, jobs, workers, executor))
 
 
 @dataclass(frozen=True)
@@ -47,14 +74,23 @@ class DaggerLoopRequest:
         if self.rounds < 1 or self.keep_per_round < 1:
             raise ValueError(f"rounds ({self.rounds}) and keep_per_round ({self.keep_per_round}) must be at least 1")
 
+    def policy_folder(self, work: Path, round_index: int) -> Path:
+        """Where the loop keeps M_i: ``policies/<name>-m{i}``, and ``policies/<name>`` for the final one."""
+        name = self.name if round_index == self.rounds else f"{self.name}-m{round_index}"
+        return Path(work) / "policies" / name
+
+    def m0_training(self, work: Path) -> TrainJob:
+        """M_0 on the base demonstrations (a caller may train it beside other work before the loop finds it)."""
+        return TrainJob(list(self.base), self.preset, self.policy_folder(work, 0), {"dagger_round": 0})
+
 
 def dagger_loop(work: Path, request: DaggerLoopRequest, store: ArtifactStore | None = None,
                 progress: bool = True) -> list[dict]:  # fmt: skip
     """Run the loop; one record per round: its dataset, the policy it rolled out and the one it trained."""
     work = Path(work)
     datasets = list(request.base)
-    current = train_once(datasets, request.preset, work / "policies" / f"{request.name}-m0",
-                         {"dagger_round": 0}, progress)  # fmt: skip
+    m0 = request.m0_training(work)
+    current = train_once(m0.datasets, m0.preset, m0.out, m0.extra, progress)
     records = []
     for i in range(1, request.rounds + 1):
         trained_on = [(g, request.garments[g]) for g in sorted(training_garments(current)) if g in request.garments]
@@ -70,8 +106,7 @@ def dagger_loop(work: Path, request: DaggerLoopRequest, store: ArtifactStore | N
         preset = request.preset
         if request.fine_tune:
             preset = preset.with_train(init_from=str(current))
-        name = request.name if i == request.rounds else f"{request.name}-m{i}"
-        trained = train_once(list(datasets), preset, work / "policies" / name, {"dagger_round": i}, progress)
+        trained = train_once(list(datasets), preset, request.policy_folder(work, i), {"dagger_round": i}, progress)
         records.append({"round": i, "dataset": str(root), "rolled_out": str(current), "policy": str(trained),
                         "attempted_now": summary.attempted, "kept_now": summary.kept})  # fmt: skip
         current = trained

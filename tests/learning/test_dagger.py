@@ -170,3 +170,30 @@ def test_a_round_writes_a_kg_dagger_dataset_on_training_garments_only(tiny_polic
 
     with pytest.raises(ValueError, match="training garments only"):
         run_dagger_round(root / "other", replace(request, garments=[("garment-unseen", folders[0][1])]), store)
+
+
+def test_trainings_side_by_side_make_the_policies_trained_one_at_a_time_and_are_found_again(tiny_policy):
+    """Two spawned trainings (a torch thread each) give the weights of the same runs made in this process."""
+    import torch
+    from safetensors.torch import load_file
+
+    from stages.learning.config import PRESETS
+    from stages.learning.loop import TrainJob, train_side_by_side
+
+    _, _, root = tiny_policy
+    presets = [PRESETS["tiny"].with_train(steps=3, seed=seed) for seed in (0, 1)]
+    jobs = [TrainJob([root / "base"], p, root / "side" / f"seed{i}") for i, p in enumerate(presets)]
+    assert train_side_by_side(jobs, workers=2) == [j.out for j in jobs]
+    threads = torch.get_num_threads()
+    try:
+        alone = train_side_by_side([TrainJob(j.datasets, j.preset, root / "alone" / j.out.name, threads=1)
+                                    for j in jobs], workers=1)  # fmt: skip
+    finally:
+        torch.set_num_threads(threads)
+    weights = [load_file(folder / "model.safetensors") for folder in [j.out for j in jobs] + alone]
+    assert all(torch.equal(weights[0][k], weights[2][k]) and torch.equal(weights[1][k], weights[3][k])
+               for k in weights[0])  # fmt: skip
+    assert any(not torch.equal(weights[0][k], weights[1][k]) for k in weights[0])  # the seeds differ
+    stamps = [(j.out / "model.safetensors").stat().st_mtime_ns for j in jobs]
+    train_side_by_side(jobs, workers=2)  # found finished: nothing is retrained
+    assert [(j.out / "model.safetensors").stat().st_mtime_ns for j in jobs] == stamps
