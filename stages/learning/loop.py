@@ -8,7 +8,7 @@ not, so an interrupted loop continues where it stopped.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 from stages.executor import POOL, Executor, fan_out
@@ -51,7 +51,7 @@ def train_side_by_side(jobs: list[TrainJob], workers: int, executor: Executor = 
     """Independent trainings at once, one process and one torch thread each when ``workers`` > 1: a small
     policy's optimizer step does not scale past a core or two, so separate runs fill the cores better."""
     if workers > 1:
-        jobs = [TrainJob(j.datasets, j.preset, j.out, j.extra, threads=j.threads or 1) for j in jobs]
+        jobs = [replace(j, threads=j.threads or 1) for j in jobs]
     return list(fan_out(_train_job, jobs, workers, executor))
 
 
