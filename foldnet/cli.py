@@ -387,6 +387,9 @@ def cmd_experiment(args: argparse.Namespace) -> int:
             lo, hi = r["interval_95"]
             print(f"{arm}: {r['episodes']} trajectories -> {r['successes']}/{r['rollouts']} folded "
                   f"({r['success_rate']:.0%}, 95% CI {lo:.0%}-{hi:.0%})")  # fmt: skip
+        for name, c in result["paired"].items():
+            print(f"{name.replace('_vs_', ' vs ')}: {c['only_first']} starts folded only by the first, "
+                  f"{c['only_second']} only by the second (McNemar p = {c['p_value']:.2f})")  # fmt: skip
         print(f"{args.out}/results.json, results.md, success_rates.png")
         return 0
     result = policy_experiment(Path(resolve_data_root(args.data)), Path(args.out), args.template, args.demos,

@@ -22,7 +22,7 @@ from stages.learning.config import PRESETS
 from stages.learning.dagger import DaggerConfig
 from stages.learning.data import load_demonstrations
 from stages.learning.diagnose import open_loop_error
-from stages.learning.evaluate import EvaluationRequest, RolloutConfig, evaluate_policy
+from stages.learning.evaluate import EvaluationRequest, RolloutConfig, evaluate_policy, paired_comparison
 from stages.learning.loop import DaggerLoopRequest, TrainJob, dagger_loop, train_side_by_side
 from stages.learning.monitor_audit import (
     REST_RADIUS_M,
@@ -119,6 +119,7 @@ EXPERIMENTS = {"policy": policy_experiment}
 # ---- foldnet experiment demo-methods ------------------------------------------------------------------------------
 
 ARMS = ("perfect", "noised", "kg_dagger")
+PAIRS = (("kg_dagger", "noised"), ("noised", "perfect"), ("kg_dagger", "perfect"))  # the paper's order, pair by pair
 
 
 def _demo_methods_layout(data: Path, template: str, seed: int) -> Path:
@@ -230,6 +231,8 @@ def demo_methods_experiment(data: Path, out: Path, template: str = "tshirt_short
     result = {"experiment": "demo-methods", "template": template, "trajectories": trajectories, "base": base,
               "rounds": rounds, "dagger_rounds": records, "preset": preset, "steps": steps or PRESETS[preset].train.steps,
               "eval_count": eval_count, "seed": seed, "eval_seed": eval_seed, "arms": results,
+              "paired": {f"{a}_vs_{b}": asdict(paired_comparison(results[a]["folder"], results[b]["folder"]))
+                         for a, b in PAIRS},
               "seconds": timed.spent()}  # fmt: skip
     (out / "results.json").write_text(json.dumps(result, indent=1))
     (out / "results.md").write_text(_arms_table(result))
@@ -248,6 +251,11 @@ def _arms_table(result: dict) -> str:
         minutes = (r.get("train_seconds") or float("nan")) / 60
         lines.append(f"| {arm} | {r['episodes']} | {r['successes']}/{r['rollouts']} | {r['success_rate']:.0%} | "
                      f"{lo:.0%}-{hi:.0%} | {r['failed_grasps']} | {minutes:.1f} |")  # fmt: skip
+    lines += ["", "Pair by pair on the same starts (exact McNemar test):", "",
+              "| arms | both folded | only the first | only the second | p |", "|---|---|---|---|---|"]  # fmt: skip
+    for name, c in result["paired"].items():
+        lines.append(f"| {name.replace('_vs_', ' vs ')} | {c['both_folded']} | {c['only_first']} | "
+                     f"{c['only_second']} | {c['p_value']:.2f} |")  # fmt: skip
     return "\n".join(lines) + "\n"
 
 

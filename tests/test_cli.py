@@ -218,7 +218,12 @@ def test_the_demo_methods_experiment_and_the_dagger_commands(tmp_path, capsys):
     assert 2 <= arms["kg_dagger"]["episodes"] <= 4  # the base set plus what its round kept (at most 2)
     assert all(a["rollouts"] == 2 and a["seed"] == 1 for a in arms.values())  # the same held-out starts
     assert (out / "success_rates.png").is_file() and "| kg_dagger |" in (out / "results.md").read_text()
-    assert "perfect: 4 trajectories" in capsys.readouterr().out
+    printed = capsys.readouterr().out
+    assert "perfect: 4 trajectories" in printed and "kg_dagger vs noised: " in printed
+    for name, pair in result["paired"].items():  # each pair start by start: the arms' own counts add up
+        first, second = (arms[a] for a in name.split("_vs_"))
+        assert pair["starts"] == 2 and pair["both_folded"] + pair["only_first"] == first["successes"]
+        assert pair["both_folded"] + pair["only_second"] == second["successes"]
     spent = result["seconds"]
     assert {"scripted_datasets_s", "perfect_noised_m0_train_s", "kg_dagger_rounds_s", "kg_dagger_evaluate_s"} <= set(spent)
     # a re-run finds every piece: the same results, and the ledger's seconds still say what making them took

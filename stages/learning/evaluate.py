@@ -298,6 +298,37 @@ def wilson_interval(successes: int, trials: int) -> tuple[float, float]:
     return float(ci.low), float(ci.high)
 
 
+@dataclass(frozen=True)
+class PairedComparison:
+    """Two evaluations on the same held-out starts. Only the starts that one of them folded and the other did not
+    tell them apart: the exact McNemar test is a binomial test on those."""
+
+    starts: int
+    both_folded: int
+    only_first: int
+    only_second: int
+    p_value: float  # two-sided, of "the two policies fold as often"
+
+
+def paired_comparison(first: Path, second: Path) -> PairedComparison:
+    """Compare the evaluation folders ``first`` and ``second`` (their ``rollouts.parquet``) start by start; they must
+    have rolled out on the same garments from the same seeds."""
+    import pyarrow.parquet as pq
+
+    tables = [sorted(pq.read_table(Path(f) / "rollouts.parquet").to_pylist(), key=lambda r: r["rollout"])
+              for f in (first, second)]  # fmt: skip
+    starts = [[(r["garment_id"], r["seed"]) for r in rows] for rows in tables]
+    if starts[0] != starts[1]:
+        raise ValueError(f"{first} and {second}: not the same held-out garments and starts; compare evaluations "
+                         "made with the same --seed and count")  # fmt: skip
+    outcomes = [(a["success"], b["success"]) for a, b in zip(*tables)]
+    only_first = sum(a and not b for a, b in outcomes)
+    only_second = sum(b and not a for a, b in outcomes)
+    discordant = only_first + only_second
+    p_value = float(binomtest(min(only_first, only_second), discordant).pvalue) if discordant else 1.0
+    return PairedComparison(len(outcomes), sum(a and b for a, b in outcomes), only_first, only_second, p_value)
+
+
 def check_held_out(policy_dir: Path, garments: list[tuple[str, str]]) -> None:
     seen = training_garments(policy_dir) & {g for g, _ in garments}
     if seen:
