@@ -290,6 +290,24 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_compare(args: argparse.Namespace) -> int:
+    from dataclasses import asdict
+
+    from stages.learning.evaluate import paired_comparison
+
+    try:
+        c = paired_comparison(Path(args.first), Path(args.second))
+    except (ValueError, FileNotFoundError) as exc:
+        raise SystemExit(f"foldnet compare: {exc}") from None
+    if args.json:
+        print(json.dumps(asdict(c)))
+    else:
+        first, second = Path(args.first).name, Path(args.second).name
+        print(f"{c.starts} starts: both folded {c.both_folded}, only {first} {c.only_first}, only {second} "
+              f"{c.only_second}; exact McNemar p = {c.p_value:.3f}")  # fmt: skip
+    return 0
+
+
 def _template_garments(store, template: str) -> dict[str, str]:
     """Garment id -> folder of every textured garment of ``template`` in the store."""
     from stages.folding.demos import garment_folders
@@ -570,6 +588,12 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--edge-length", type=float, default=MeshConfig.edge_length_m,
                    help="mesh edge length of the garments, metres (default %(default)s)")  # fmt: skip
     p.set_defaults(func=cmd_evaluate)
+
+    p = sub.add_parser("compare", help="two evaluations on the same held-out starts, start by start (McNemar)")
+    p.add_argument("first", help="an evaluation folder (foldnet evaluate --out)")
+    p.add_argument("second", help="another, made with the same --seed and --count")
+    p.add_argument("--json", action="store_true")
+    p.set_defaults(func=cmd_compare)
 
     p = sub.add_parser("dagger-round", help="one KG-DAgger round: a policy rolled out with expert recovery, no Dagster")
     _data_flag(p)

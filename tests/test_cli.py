@@ -224,6 +224,8 @@ def test_the_demo_methods_experiment_and_the_dagger_commands(tmp_path, capsys):
         first, second = (arms[a] for a in name.split("_vs_"))
         assert pair["starts"] == 2 and pair["both_folded"] + pair["only_first"] == first["successes"]
         assert pair["both_folded"] + pair["only_second"] == second["successes"]
+    assert main(["compare", arms["noised"]["folder"], arms["perfect"]["folder"], "--json"]) == 0
+    assert json.loads(capsys.readouterr().out) == result["paired"]["noised_vs_perfect"]
     spent = result["seconds"]
     assert {"scripted_datasets_s", "perfect_noised_m0_train_s", "kg_dagger_rounds_s", "kg_dagger_evaluate_s"} <= set(spent)
     # a re-run finds every piece: the same results, and the ledger's seconds still say what making them took
