@@ -227,10 +227,13 @@ def demo_methods_experiment(data: Path, out: Path, template: str = "tshirt_short
         results[arm]["policy"] = str(policies[arm])
         results[arm]["episodes"] = sum(d["episodes"] for d in read_config(policies[arm])["datasets"])
         results[arm]["train_seconds"] = read_config(policies[arm]).get("train_seconds")
+        results[arm]["rollout_profile"] = rollout_profile(results[arm]["folder"])
     out.mkdir(parents=True, exist_ok=True)
     result = {"experiment": "demo-methods", "template": template, "trajectories": trajectories, "base": base,
               "rounds": rounds, "dagger_rounds": records, "preset": preset, "steps": steps or PRESETS[preset].train.steps,
               "eval_count": eval_count, "seed": seed, "eval_seed": eval_seed, "arms": results,
+              "datasets": {name: dataset_profile(root) for name, root in
+                           [*datasets.items(), *((Path(r["dataset"]).name, Path(r["dataset"])) for r in records)]},
               "paired": {f"{a}_vs_{b}": asdict(paired_comparison(results[a]["folder"], results[b]["folder"]))
                          for a, b in PAIRS},
               "seconds": timed.spent()}  # fmt: skip
@@ -240,6 +243,42 @@ def demo_methods_experiment(data: Path, out: Path, template: str = "tshirt_short
     for arm in ARMS:
         _copy_strips(Path(results[arm]["folder"]), out, arm)
     return result
+
+
+def dataset_profile(root: Path) -> dict:
+    """What a demonstration dataset teaches: steps per stage (1 right, 2 before a failed grasp, 3 the failure, 4 the
+    recovery, 5 after it), episodes with a recovery, and, for a KG-DAgger round, the share of steps the expert chose."""
+    import pyarrow.dataset as ds
+
+    files = sorted(str(f) for f in (Path(root) / "data").glob("chunk-*/*.parquet"))
+    if not files:  # a round that kept nothing
+        return {"episodes": 0, "steps": 0, "steps_per_stage": {}, "episodes_with_recovery": 0}
+    table = ds.dataset(files, format="parquet").to_table()
+    columns = [c for c in ("episode_index", "stage", "actor") if c in table.column_names]
+    frame = table.select(columns).to_pandas()
+    profile = {"episodes": int(frame["episode_index"].nunique()), "steps": len(frame),
+               "steps_per_stage": {int(k): int(v) for k, v in frame["stage"].value_counts().sort_index().items()},
+               "episodes_with_recovery": int(frame.loc[frame["stage"] == 4, "episode_index"].nunique())}  # fmt: skip
+    if "actor" in frame:
+        profile["expert_share"] = float((frame["actor"] == "expert").mean())
+    return profile
+
+
+def rollout_profile(evaluation: Path) -> dict:
+    """What an arm's held-out rollouts looked like, folded against not: medians of the fold distance, the grasps the
+    monitor judged and those it judged failed (no expert steps in at evaluation: the policy itself must grasp again),
+    how the rollouts ended and how many flipped starts folded."""
+    import pyarrow.parquet as pq
+
+    rows = pq.read_table(Path(evaluation) / "rollouts.parquet").to_pylist()
+    profile = {"ended": {}, "flipped_folded": [sum(r["flipped"] and r["success"] for r in rows),
+                                               sum(r["flipped"] for r in rows)]}  # fmt: skip
+    for r in rows:
+        profile["ended"][r["ended"]] = profile["ended"].get(r["ended"], 0) + 1
+    for kind, group in (("folded", [r for r in rows if r["success"]]), ("failed", [r for r in rows if not r["success"]])):
+        profile[kind] = {key: float(np.median([r[key] for r in group])) if group else None
+                         for key in ("distance_m", "judged_grasps", "failed_grasps", "steps")}  # fmt: skip
+    return profile
 
 
 def _arms_table(result: dict) -> str:
