@@ -152,8 +152,15 @@ class _SecondsLedger:
 
     def __init__(self, path: Path):
         self.path = Path(path)
+        if not self.path.is_file() and self.path.parent.is_dir() and any(self.path.parent.iterdir()):
+            self._write({"note": "the ledger started on a work folder that held pieces already made: their "
+                                 "seconds are missing here"})  # fmt: skip
 
-    def spent(self) -> dict[str, float]:
+    def _write(self, spent: dict) -> None:
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        self.path.write_text(json.dumps(spent, indent=1))
+
+    def spent(self) -> dict:
         return json.loads(self.path.read_text()) if self.path.is_file() else {}
 
     def __call__(self, name: str, make):
@@ -163,8 +170,7 @@ class _SecondsLedger:
         finally:  # an interrupted piece's time counts too: the next invocation resumes its work
             spent = self.spent()
             spent[name] = spent.get(name, 0.0) + time.perf_counter() - start
-            self.path.parent.mkdir(parents=True, exist_ok=True)
-            self.path.write_text(json.dumps(spent, indent=1))
+            self._write(spent)
 
 
 def _evaluate_arm(policy_dir: Path, held_out: list[tuple[str, str]], count: int, seed: int, workers: int,
