@@ -259,9 +259,9 @@ def dataset_profile(root: Path) -> dict:
     files = sorted(str(f) for f in (Path(root) / "data").glob("chunk-*/*.parquet"))
     if not files:  # a round that kept nothing
         return {"episodes": 0, "steps": 0, "steps_per_stage": {}, "episodes_with_recovery": 0}
-    table = ds.dataset(files, format="parquet").to_table()
-    columns = [c for c in ("episode_index", "stage", "actor") if c in table.column_names]
-    frame = table.select(columns).to_pandas()
+    dataset = ds.dataset(files, format="parquet")
+    columns = [c for c in ("episode_index", "stage", "actor") if c in dataset.schema.names]
+    frame = dataset.to_table(columns=columns).to_pandas()
     profile = {"episodes": int(frame["episode_index"].nunique()), "steps": len(frame),
                "steps_per_stage": {int(k): int(v) for k, v in frame["stage"].value_counts().sort_index().items()},
                "episodes_with_recovery": int(frame.loc[frame["stage"] == 4, "episode_index"].nunique())}  # fmt: skip
