@@ -592,7 +592,7 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("compare", help="two evaluations on the same held-out starts, start by start (McNemar)")
     p.add_argument("first", help="an evaluation folder (foldnet evaluate --out)")
     p.add_argument("second", help="another, made with the same --seed and --count")
-    p.add_argument("--json", action="store_true")
+    p.add_argument("--json", action="store_true", help="print the comparison as one JSON object")
     p.set_defaults(func=cmd_compare)
 
     p = sub.add_parser("dagger-round", help="one KG-DAgger round: a policy rolled out with expert recovery, no Dagster")
