@@ -14,12 +14,13 @@ import numpy as np
 from stages.datasets import validate_dataset
 from stages.executor import POOL, Executor
 from stages.folding.demos import DemoConfig, DemoRequest, garment_folders, generate_demonstrations
+from stages.folding.episode import RECOVERY
 from stages.garments import DEFAULT_TEMPLATES_DIR
 from stages.garments.generate import MeshSetRequest
 from stages.garments.mesh import MeshConfig
 from stages.learning.checkpoint import load_policy, read_config, training_garments
 from stages.learning.config import PRESETS
-from stages.learning.dagger import DaggerConfig
+from stages.learning.dagger import EXPERT, DaggerConfig
 from stages.learning.data import load_demonstrations
 from stages.learning.diagnose import open_loop_error
 from stages.learning.evaluate import EvaluationRequest, RolloutConfig, evaluate_policy, paired_comparison
@@ -264,23 +265,20 @@ def dataset_profile(root: Path) -> dict:
     frame = dataset.to_table(columns=columns).to_pandas()
     profile = {"episodes": int(frame["episode_index"].nunique()), "steps": len(frame),
                "steps_per_stage": {int(k): int(v) for k, v in frame["stage"].value_counts().sort_index().items()},
-               "episodes_with_recovery": int(frame.loc[frame["stage"] == 4, "episode_index"].nunique())}  # fmt: skip
+               "episodes_with_recovery": int(frame.loc[frame["stage"] == RECOVERY, "episode_index"].nunique())}  # fmt: skip
     if "actor" in frame:
-        profile["expert_share"] = float((frame["actor"] == "expert").mean())
+        profile["expert_share"] = float((frame["actor"] == EXPERT).mean())
     return profile
 
 
 def rollout_profile(evaluation: Path) -> dict:
     """What an arm's held-out rollouts looked like, folded against not: medians of the fold distance, the grasps the
     monitor judged and those it judged failed (no expert steps in at evaluation: the policy itself must grasp again),
-    how the rollouts ended and how many flipped starts folded."""
+    and how many flipped starts folded (how the rollouts ended is the evaluation summary's ``ended``)."""
     import pyarrow.parquet as pq
 
     rows = pq.read_table(Path(evaluation) / "rollouts.parquet").to_pylist()
-    profile = {"ended": {}, "flipped_folded": [sum(r["flipped"] and r["success"] for r in rows),
-                                               sum(r["flipped"] for r in rows)]}  # fmt: skip
-    for r in rows:
-        profile["ended"][r["ended"]] = profile["ended"].get(r["ended"], 0) + 1
+    profile = {"flipped_folded": [sum(r["flipped"] and r["success"] for r in rows), sum(r["flipped"] for r in rows)]}
     for kind, group in (("folded", [r for r in rows if r["success"]]), ("failed", [r for r in rows if not r["success"]])):
         profile[kind] = {key: float(np.median([r[key] for r in group])) if group else None
                          for key in ("distance_m", "judged_grasps", "failed_grasps", "steps")}  # fmt: skip

@@ -229,7 +229,9 @@ def test_the_demo_methods_experiment_and_the_dagger_commands(tmp_path, capsys):
     profiles = result["datasets"]  # what each arm's data teaches, and how its rollouts went
     assert profiles["noised"]["episodes"] == 4 and sum(profiles["noised"]["steps_per_stage"].values()) > 0
     assert profiles["kg_dagger-round1"]["episodes"] == arms["kg_dagger"]["episodes"] - 2
-    assert all(sum(a["rollout_profile"]["ended"].values()) == 2 for a in arms.values())
+    assert all(sum(a["ended"].values()) == 2 for a in arms.values())  # the evaluation summary: how rollouts ended
+    assert all(0 <= a["rollout_profile"]["flipped_folded"][0] <= a["rollout_profile"]["flipped_folded"][1] <= 2
+               for a in arms.values())  # fmt: skip
     spent = result["seconds"]
     assert {"scripted_datasets_s", "perfect_noised_m0_train_s", "kg_dagger_rounds_s", "kg_dagger_evaluate_s"} <= set(spent)
     # a re-run finds every piece: the same results, and the ledger's seconds still say what making them took
